@@ -1,0 +1,61 @@
+# ase-lessons: 3ds Max ASE files read and rendered, one lesson per step.
+# Every step is one executable target named after its folder in steps/.
+cmake_minimum_required(VERSION 3.22)
+project(ase_lessons LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Every executable lands in build/bin, so `build/bin/asa05_viewer_pyramid` runs any step.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(ASE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ASE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies: Debian packages only (see .ci/install-deps).
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+# Where the lesson models live; a step finds its default model here from any directory.
+set(ASE_MODELS_DIR ${CMAKE_SOURCE_DIR}/models)
+
+enable_testing()
+add_subdirectory(common)
+
+# add_step(NAME [TEXT]): one lesson step = one executable built from steps/NAME/*.cpp.
+# TEXT steps (asa01-asa03) print text and need no OpenGL.
+set(ASE_STEPS "" CACHE INTERNAL "")
+function(add_step name)
+  cmake_parse_arguments(STEP "TEXT" "" "" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/steps/${name}/*.cpp)
+  add_executable(${name} ${sources})
+  target_compile_definitions(${name} PRIVATE ASE_STEP_NAME="${name}")
+  if(STEP_TEXT)
+    target_link_libraries(${name} PRIVATE ase_common_core)
+    set_property(TARGET ${name} PROPERTY ASE_STEP_KIND text)
+  else()
+    target_link_libraries(${name} PRIVATE ase_common_viewer)
+    set_property(TARGET ${name} PROPERTY ASE_STEP_KIND viewer)
+  endif()
+  set(ASE_STEPS ${ASE_STEPS} ${name} CACHE INTERNAL "")
+endfunction()
+
+add_step(asa01_text_read TEXT)
+#add_step(asa02_text_parse TEXT)
+#add_step(asa03_struct TEXT)
+#add_step(asa04_viewer_basic)
+#add_step(asa05_viewer_pyramid)
+#add_step(asa06_object)
+
+add_subdirectory(tests)

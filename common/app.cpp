@@ -1,0 +1,141 @@
+#include "common/app.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/error.h"
+#include "common/gl.h"
+#include "common/model_path.h"
+#include "common/viewer.h"
+
+namespace ase {
+
+void Context::SetTimeline(double firstFrame, double lastFrame, double framesPerSecond) {
+    firstFrame_ = firstFrame;
+    lastFrame_ = std::max(firstFrame, lastFrame);
+    fps_ = framesPerSecond > 0 ? framesPerSecond : 30;
+}
+
+Viewer::Viewer(const StepInfo& step, Lesson& lesson, const ViewerOptions& options, std::string modelPath)
+    : step_(step), lesson_(lesson), options_(options), context_(std::move(modelPath)) {}
+
+Viewer::~Viewer() { Shutdown(); }
+
+void Viewer::Init() {
+    renderer_ = std::make_unique<Renderer>();
+    grid_ = std::make_unique<Grid>();
+    initialized_ = true;  // from here on Shutdown must call Destroy, even if Init throws
+    lesson_.Init(context_);
+    camera_.Frame(context_.BoundsMin(), context_.BoundsMax());
+    grid_->Build(context_.BoundsMin(), context_.BoundsMax());
+}
+
+void Viewer::Shutdown() {
+    if (!initialized_) return;
+    initialized_ = false;
+    lesson_.Destroy();
+    grid_.reset();
+    renderer_.reset();
+}
+
+void Viewer::FrameMove(double seconds) { lesson_.FrameMove(seconds); }
+
+void Viewer::Render(int width, int height) {
+    glViewport(0, 0, width, height);
+    glClearColor(0.15f, 0.16f, 0.19f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    SetLessonRenderState();
+    float aspect = float(width) / float(std::max(height, 1));
+    glm::mat4 view = camera_.View(), projection = camera_.Projection(aspect);
+    if (showGrid) grid_->Draw(projection * view);
+    renderer_->BeginScene(view, projection, camera_.Eye(), wireframe);
+    lesson_.Render(*renderer_);
+    renderer_->EndScene();
+}
+
+Image Viewer::ReadFramebuffer(int width, int height) const {
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(size_t(width) * size_t(height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glFinish();
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    // GL's rows start at the bottom; PNG rows start at the top.
+    const size_t row = size_t(width) * 4;
+    for (int y = 0; y < height / 2; ++y)
+        std::swap_ranges(image.rgba.begin() + long(y * row), image.rgba.begin() + long((y + 1) * row),
+                         image.rgba.begin() + long((height - 1 - y) * row));
+    for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+}
+
+double Viewer::StartSeconds() const {
+    if (options_.seconds) return *options_.seconds;
+    if (options_.frame) return std::max(0.0, (*options_.frame - context_.FirstFrame()) / context_.FramesPerSecond());
+    return 0;
+}
+
+double Viewer::LoopSeconds() const {
+    return (context_.LastFrame() - context_.FirstFrame()) / context_.FramesPerSecond();
+}
+
+bool WriteScreenshot(const Image& image, const std::string& path) {
+    if (!SavePng(image, path)) return false;
+    std::error_code ec;
+    auto absolute = std::filesystem::absolute(path, ec);
+    std::printf("wrote %s\n", (ec ? path : absolute.lexically_normal().string()).c_str());
+    std::fflush(stdout);
+    return true;
+}
+
+bool DisplayAvailable() {
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"}) {
+        const char* value = std::getenv(name);
+        if (value != nullptr && *value != '\0') return true;
+    }
+    return false;
+}
+
+int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
+    ViewerOptions options;
+    try {
+        options = ParseViewerOptions(argc, argv);
+    } catch (const UsageError& e) {
+        return ReportUsageError(step.name, e, ViewerUsage(step.name));
+    }
+    if (options.help) {
+        std::printf("%s\n\n"
+                    "  MODEL              an ASE file (default: %s in %s)\n"
+                    "  --headless         render offscreen with OSMesa, write a PNG, exit\n"
+                    "  --screenshot FILE  render one frame to FILE (PNG) and exit\n"
+                    "  --size WxH         frame size in pixels (default 800x600)\n"
+                    "  --frame N          show the scene at frame N\n"
+                    "  --time SECONDS     show the scene SECONDS after its first frame\n"
+                    "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
+                    "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
+                    "screenshot, Esc quits. The time runs only in a window; headless runs are fixed.\n",
+                    ViewerUsage(step.name).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
+        return 0;
+    }
+
+    Viewer viewer(step, lesson, options, ResolveModelPath(options.model, step.defaultModel));
+    try {
+        if (!options.headless) {
+            if (DisplayAvailable()) {
+                int result = RunWindowed(viewer);
+                if (result >= 0) return result;
+                std::fprintf(stderr, "%s: no window could be opened, rendering headless instead\n", step.name.c_str());
+            } else {
+                std::fprintf(stderr, "%s: no display found, rendering headless (--headless silences this)\n",
+                             step.name.c_str());
+            }
+        }
+        return RunHeadless(viewer);
+    } catch (const InputError& e) {
+        return ReportError(e);  // the backend has already shut the lesson down
+    }
+}
+
+}  // namespace ase

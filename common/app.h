@@ -1,0 +1,62 @@
+// common/app.h - the lessons' test driver (lesson 1.4), shaped like a Direct3D sample
+// application: the framework creates the device (a GL 3.3 core context), then calls
+// the step's Init once, FrameMove and Render every frame, and Destroy at the end.
+//
+// The same Lesson runs in a GLFW window or headless through OSMesa (--headless, or
+// automatically when there is no display); see RunViewer for the command line.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "common/renderer.h"
+
+namespace ase {
+
+struct StepInfo {
+    std::string name;          // "asa05_viewer_pyramid"
+    std::string defaultModel;  // a file name in models/, e.g. "asa00_pyramid.ASE"
+};
+
+// What a step's Init may read and tell the framework.
+class Context {
+public:
+    explicit Context(std::string modelPath) : modelPath_(std::move(modelPath)) {}
+    // The absolute path of the model to load (command line or the step's default).
+    const std::string& ModelPath() const { return modelPath_; }
+    // The box the camera and the grid are fitted to.
+    void SetSceneBounds(const glm::vec3& boxMin, const glm::vec3& boxMax) { min_ = boxMin; max_ = boxMax; }
+    // The scene's frames, for --frame N and the window's frame counter (scene steps on).
+    void SetTimeline(double firstFrame, double lastFrame, double framesPerSecond);
+
+    glm::vec3 BoundsMin() const { return min_; }
+    glm::vec3 BoundsMax() const { return max_; }
+    double FirstFrame() const { return firstFrame_; }
+    double LastFrame() const { return lastFrame_; }
+    double FramesPerSecond() const { return fps_; }
+
+private:
+    std::string modelPath_;
+    glm::vec3 min_{-1.0f}, max_{1.0f};
+    double firstFrame_ = 0, lastFrame_ = 0, fps_ = 30;
+};
+
+class Lesson {
+public:
+    virtual ~Lesson() = default;
+    // Load the model and create GPU resources. Bad input: throw InputError.
+    virtual void Init(Context& context) = 0;
+    // Advance to `seconds` after the scene's first frame (the clock is virtual in headless runs).
+    virtual void FrameMove(double seconds) { (void)seconds; }
+    // Draw the scene; the framework has set the camera and cleared the frame.
+    virtual void Render(Renderer& renderer) = 0;
+    // Release what Init created, while the GL context still exists.
+    virtual void Destroy() {}
+};
+
+// Parses the viewer command line, creates the context, runs the lesson; returns the exit code.
+int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson);
+
+}  // namespace ase

@@ -1,0 +1,48 @@
+// common/options.h - the command line shared by every step.
+//
+// Viewer steps (asa04 on):
+//   STEP [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
+//        [--frame N | --time SECONDS] [--help]
+// Text steps (asa01-asa03):
+//   STEP [MODEL] [--out FILE] [--help]
+// Unknown flags and bad values throw UsageError; main prints it with the usage line.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace ase {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ViewerOptions {
+    std::string model;       // as given; empty = the step's lesson model
+    bool headless = false;   // --headless
+    std::string screenshot;  // --screenshot FILE.png: render one frame, save it, exit
+    int width = 800;         // --size WxH
+    int height = 600;
+    std::optional<double> frame;    // --frame N   (a frame number of the scene)
+    std::optional<double> seconds;  // --time SECONDS
+    bool help = false;
+};
+
+struct TextOptions {
+    std::string model;  // as given; empty = the step's lesson model
+    std::string out;    // --out FILE; empty = stdout
+    bool help = false;
+};
+
+ViewerOptions ParseViewerOptions(int argc, const char* const* argv);
+TextOptions ParseTextOptions(int argc, const char* const* argv);
+
+std::string ViewerUsage(const std::string& step);
+std::string TextUsage(const std::string& step);
+
+// Prints "STEP: error: WHAT" and the usage line on stderr; returns the exit code for usage errors (2).
+int ReportUsageError(const std::string& step, const UsageError& e, const std::string& usage);
+
+}  // namespace ase

@@ -1,0 +1,134 @@
+#include "common/renderer.h"
+
+#include <utility>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "common/shader.h"
+
+namespace ase {
+namespace {
+
+const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec2 aUV;
+uniform mat4 uWorld;
+uniform mat4 uViewProj;
+out vec3 vWorld;
+out vec2 vUV;
+void main() {
+    vec4 world = uWorld * vec4(aPosition, 1.0);
+    vWorld = world.xyz;
+    vUV = aUV;
+    gl_Position = uViewProj * world;
+}
+)";
+
+// Flat shading without normals: the face normal is the cross product of the
+// position's screen-space derivatives, turned to face the eye.
+const char* kMeshFragment = R"(#version 330 core
+in vec3 vWorld;
+in vec2 vUV;
+uniform vec3 uEye;
+uniform vec3 uColor;
+out vec4 fragColor;
+void main() {
+    vec3 toEye = normalize(uEye - vWorld);
+    vec3 n = cross(dFdx(vWorld), dFdy(vWorld));
+    n = dot(n, n) > 1e-20 ? normalize(n) : toEye;
+    if (dot(n, toEye) < 0.0) n = -n;
+    const vec3 toLight = normalize(vec3(-0.45, 0.8, -0.4));
+    float light = 0.22 + 0.55 * max(dot(n, toLight), 0.0) + 0.23 * max(dot(n, toEye), 0.0);
+    fragColor = vec4(uColor * light, 1.0);
+}
+)";
+
+}  // namespace
+
+GpuMesh::GpuMesh(GpuMesh&& other) noexcept { *this = std::move(other); }
+
+GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
+    if (this != &other) {
+        Release();
+        std::swap(vao_, other.vao_);
+        std::swap(vbo_, other.vbo_);
+        std::swap(ibo_, other.ibo_);
+        std::swap(indexCount_, other.indexCount_);
+    }
+    return *this;
+}
+
+GpuMesh::~GpuMesh() { Release(); }
+
+void GpuMesh::Release() {
+    if (ibo_) glDeleteBuffers(1, &ibo_);
+    if (vbo_) glDeleteBuffers(1, &vbo_);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    vao_ = vbo_ = ibo_ = 0;
+    indexCount_ = 0;
+}
+
+void GpuMesh::Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices) {
+    Release();
+    if (vertices.empty() || indices.empty()) return;
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glGenBuffers(1, &ibo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(RenderVertex)), vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
+    glBindVertexArray(0);
+    indexCount_ = GLsizei(indices.size());
+}
+
+void GpuMesh::Draw() const {
+    if (indexCount_ == 0) return;
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+Renderer::Renderer() {
+    program_ = BuildProgram(kMeshVertex, kMeshFragment);
+    worldLoc_ = glGetUniformLocation(program_, "uWorld");
+    viewProjLoc_ = glGetUniformLocation(program_, "uViewProj");
+    eyeLoc_ = glGetUniformLocation(program_, "uEye");
+    colorLoc_ = glGetUniformLocation(program_, "uColor");
+}
+
+Renderer::~Renderer() { glDeleteProgram(program_); }
+
+void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe) {
+    glUseProgram(program_);
+    glm::mat4 viewProj = projection * view;
+    glUniformMatrix4fv(viewProjLoc_, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniform3fv(eyeLoc_, 1, glm::value_ptr(eye));
+    glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
+}
+
+void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color) {
+    glUniformMatrix4fv(worldLoc_, 1, GL_FALSE, glm::value_ptr(world));
+    glUniform3fv(colorLoc_, 1, glm::value_ptr(color));
+    mesh.Draw();
+}
+
+void Renderer::EndScene() {
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glUseProgram(0);
+}
+
+void SetLessonRenderState() {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW);  // Direct3D's default: clockwise triangles face the viewer
+}
+
+}  // namespace ase

@@ -1,0 +1,64 @@
+// common/renderer.h - draws the lessons' triangle meshes.
+//
+// A step builds plain arrays (RenderVertex + 32-bit indices) from what it parsed,
+// uploads them once into a GpuMesh, and draws them each frame with a world matrix.
+// The shader needs no normals: it shades each triangle flat from the screen-space
+// derivatives of its position, so the shape reads as soon as the positions are right.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/gl.h"
+
+namespace ase {
+
+struct RenderVertex {
+    glm::vec3 position;
+    glm::vec2 uv{0.0f};
+};
+
+// Vertex and index buffers of one mesh on the GPU (owns them; move-only).
+class GpuMesh {
+public:
+    GpuMesh() = default;
+    GpuMesh(GpuMesh&& other) noexcept;
+    GpuMesh& operator=(GpuMesh&& other) noexcept;
+    GpuMesh(const GpuMesh&) = delete;
+    GpuMesh& operator=(const GpuMesh&) = delete;
+    ~GpuMesh();
+
+    void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
+    void Draw() const;  // indexed triangles
+    bool Empty() const { return indexCount_ == 0; }
+
+private:
+    void Release();
+    GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    GLsizei indexCount_ = 0;
+};
+
+// The scene pass: the framework calls BeginScene, the step's Render draws meshes.
+class Renderer {
+public:
+    Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+    ~Renderer();
+
+    void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
+    void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color);
+    void EndScene();
+
+private:
+    GLuint program_ = 0;
+    GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1;
+};
+
+// Render state every frame starts from: depth test, back faces culled, and
+// clockwise front faces as in Direct3D (see camera.h and ../shared/CONVENTIONS.md).
+void SetLessonRenderState();
+
+}  // namespace ase

@@ -1,0 +1,63 @@
+// common/viewer.h - internal to common/: what both backends (window.cpp, headless.cpp)
+// share. Owns the camera, grid and renderer around the step's Lesson, and draws one frame.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "common/app.h"
+#include "common/camera.h"
+#include "common/clock.h"
+#include "common/grid.h"
+#include "common/image.h"
+#include "common/options.h"
+
+namespace ase {
+
+class Viewer {
+public:
+    Viewer(const StepInfo& step, Lesson& lesson, const ViewerOptions& options, std::string modelPath);
+    ~Viewer();
+
+    // With a current GL context: the lesson's Init, then camera and grid fitted to its bounds.
+    // Throws InputError for bad input.
+    void Init();
+    void Shutdown();  // the lesson's Destroy and the GPU objects, before the context goes
+
+    void FrameMove(double seconds);
+    void Render(int width, int height);
+    Image ReadFramebuffer(int width, int height) const;
+
+    // The time the run starts at: --time, or --frame converted with the scene's frame rate.
+    double StartSeconds() const;
+    double FrameAt(double seconds) const { return context_.FirstFrame() + seconds * context_.FramesPerSecond(); }
+    double LoopSeconds() const;  // length of the scene's timeline (0 for a static scene)
+    double SecondsPerFrame() const { return 1.0 / context_.FramesPerSecond(); }
+
+    const StepInfo& Step() const { return step_; }
+    const ViewerOptions& Options() const { return options_; }
+    const std::string& ModelPath() const { return context_.ModelPath(); }
+    OrbitCamera& Camera() { return camera_; }
+    bool wireframe = false;
+    bool showGrid = true;
+
+private:
+    StepInfo step_;
+    Lesson& lesson_;
+    ViewerOptions options_;
+    Context context_;
+    OrbitCamera camera_;
+    std::unique_ptr<Grid> grid_;
+    std::unique_ptr<Renderer> renderer_;
+    bool initialized_ = false;
+};
+
+// The two backends. Both return the process exit code.
+int RunHeadless(Viewer& viewer);
+int RunWindowed(Viewer& viewer);
+bool DisplayAvailable();
+
+// Writes the frame as a PNG and prints "wrote PATH"; returns false on failure.
+bool WriteScreenshot(const Image& image, const std::string& path);
+
+}  // namespace ase

@@ -1,0 +1,46 @@
+// ase_reader.h - lesson 1.1: read an ASE file line by line.
+//
+// An ASE file is text: one keyword and its values a line, blocks opened by a line
+// ending in '{' and closed by a line "}". The lesson reads it a line at a time and
+// trims each line (spaces, tabs, CR and LF at both ends), so that the parser only
+// ever sees "*KEY values". Where the original read into a fixed char buffer with
+// fgets, this reader holds lines in std::string: a line of any length is read whole.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ase {
+
+// The line without spaces, tabs, CR and LF at either end.
+std::string_view Trim(std::string_view line);
+
+class LineReader {
+public:
+    // Opens and reads the whole file. Throws InputError (line 0) when it cannot be
+    // opened, is a directory, is empty, or is not an ASE text file. Understands a
+    // UTF-8 byte-order mark and UTF-16 files (LE and BE, with their mark).
+    explicit LineReader(std::string path);
+
+    // The next line, trimmed; false at the end of the file. Keeps count of the
+    // blocks: a "}" with no open block, or the end of the file inside a block, is an error.
+    bool ReadLine(std::string& line);
+
+    int Line() const { return line_; }            // number of the line last read, from 1
+    const std::string& Path() const { return path_; }
+    int Depth() const { return int(openBlocks_.size()); }  // blocks open after the last line
+    void Rewind();                                 // back to the first line
+
+    // Throws InputError for the line last read: "PATH:LINE: error: WHAT".
+    [[noreturn]] void Fail(const std::string& what) const;
+
+private:
+    std::string path_;
+    std::string text_;  // the whole file, as 8-bit text
+    size_t next_ = 0;   // where the next line starts
+    int line_ = 0;
+    std::vector<int> openBlocks_;  // line numbers of the '{' not yet closed
+};
+
+}  // namespace ase
