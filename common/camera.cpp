@@ -7,8 +7,8 @@
 
 namespace ase {
 namespace {
-constexpr float kHomeYaw = -35.0f;   // degrees: a three-quarter view from the front left
-constexpr float kHomePitch = 25.0f;  // looking slightly down
+constexpr float kHomeYaw = -40.0f;   // degrees: a three-quarter view from the front left
+constexpr float kHomePitch = 30.0f;  // looking slightly down
 constexpr float kFieldOfView = 45.0f;
 }  // namespace
 

@@ -37,7 +37,7 @@ void main() {
     vec3 n = cross(dFdx(vWorld), dFdy(vWorld));
     n = dot(n, n) > 1e-20 ? normalize(n) : toEye;
     if (dot(n, toEye) < 0.0) n = -n;
-    const vec3 toLight = normalize(vec3(-0.45, 0.8, -0.4));
+    const vec3 toLight = normalize(vec3(0.35, 0.8, -0.55));  // from above, front right
     float light = 0.22 + 0.55 * max(dot(n, toLight), 0.0) + 0.23 * max(dot(n, toEye), 0.0);
     fragColor = vec4(uColor * light, 1.0);
 }

@@ -1,0 +1,58 @@
+// asa04_viewer_basic - lesson 1.4: the test driver.
+//
+// The framework (common/app.h) is the lessons' Direct3D-style application: it opens
+// the window (or a headless context), owns the camera, the grid and the keyboard,
+// and calls this step's Init, FrameMove and Render. Here Render draws the mesh
+// exactly as parsed in lesson 1.3. 3ds Max is Z up and the viewer is Y up, so
+// the pyramid lies on its side, its apex pointing along +z, away from you:
+// lesson 1.5 fixes that.
+//
+//   asa04_viewer_basic [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "ase_model.h"
+#include "common/app.h"
+
+namespace {
+
+const glm::vec3 kModelColor(0.89f, 0.72f, 0.36f);
+
+class MeshViewer : public ase::Lesson {
+public:
+    // --- Init: load the model, build the arrays the GPU draws ---------------
+    void Init(ase::Context& context) override {
+        mesh_ = ase::LoadAseMesh(context.ModelPath());
+
+        std::vector<ase::RenderVertex> vertices;
+        glm::vec3 boxMin(1e30f), boxMax(-1e30f);
+        for (const ase::AseVertex& v : mesh_.vertices) {
+            glm::vec3 p(v.x, v.y, v.z);  // as parsed: Max's z (up) becomes our z (depth)
+            vertices.push_back({p});
+            boxMin = glm::min(boxMin, p);
+            boxMax = glm::max(boxMax, p);
+        }
+        std::vector<std::uint32_t> indices;
+        for (const ase::AseFace& f : mesh_.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
+        gpuMesh_.Upload(vertices, indices);
+        if (!vertices.empty()) context.SetSceneBounds(boxMin, boxMax);
+    }
+
+    // --- Render: one draw call, the model where Max put it -------------------
+    void Render(ase::Renderer& renderer) override { renderer.DrawMesh(gpuMesh_, glm::mat4(1.0f), kModelColor); }
+
+    // --- Destroy: give the GPU buffers back -----------------------------------
+    void Destroy() override { gpuMesh_ = ase::GpuMesh(); }
+
+private:
+    ase::AseMesh mesh_;
+    ase::GpuMesh gpuMesh_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    MeshViewer lesson;
+    return ase::RunViewer(argc, argv, {ASE_STEP_NAME, "asa00_pyramid.ASE"}, lesson);
+}

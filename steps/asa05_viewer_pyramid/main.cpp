@@ -1,0 +1,57 @@
+// asa05_viewer_pyramid - lesson 1.5: from 3ds Max's conventions to Direct3D's.
+//
+// Max is right-handed and Z up; Direct3D (and this viewer, see common/camera.h)
+// is left-handed and Y up. The lesson's two rules live in the parser
+// (ase_model.cpp): positions are read x, z, y, and face corners a, c, b. With
+// them the pyramid stands upright on the grid, and back-face culling with
+// clockwise front faces shows its outside.
+//
+//   asa05_viewer_pyramid [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "ase_model.h"
+#include "common/app.h"
+
+namespace {
+
+const glm::vec3 kModelColor(0.89f, 0.72f, 0.36f);
+
+class MeshViewer : public ase::Lesson {
+public:
+    // --- Init: load the model, build the arrays the GPU draws ---------------
+    void Init(ase::Context& context) override {
+        mesh_ = ase::LoadAseMesh(context.ModelPath());
+
+        std::vector<ase::RenderVertex> vertices;
+        glm::vec3 boxMin(1e30f), boxMax(-1e30f);
+        for (const ase::AseVertex& v : mesh_.vertices) {
+            glm::vec3 p(v.x, v.y, v.z);  // already Y up: the parser swapped y and z
+            vertices.push_back({p});
+            boxMin = glm::min(boxMin, p);
+            boxMax = glm::max(boxMax, p);
+        }
+        std::vector<std::uint32_t> indices;
+        for (const ase::AseFace& f : mesh_.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
+        gpuMesh_.Upload(vertices, indices);
+        if (!vertices.empty()) context.SetSceneBounds(boxMin, boxMax);
+    }
+
+    // --- Render: one draw call, the model where Max put it, now upright -------
+    void Render(ase::Renderer& renderer) override { renderer.DrawMesh(gpuMesh_, glm::mat4(1.0f), kModelColor); }
+
+    // --- Destroy: give the GPU buffers back -----------------------------------
+    void Destroy() override { gpuMesh_ = ase::GpuMesh(); }
+
+private:
+    ase::AseMesh mesh_;
+    ase::GpuMesh gpuMesh_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    MeshViewer lesson;
+    return ase::RunViewer(argc, argv, {ASE_STEP_NAME, "asa00_pyramid.ASE"}, lesson);
+}
