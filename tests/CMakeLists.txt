@@ -1,1 +1,84 @@
-# tests (filled in below)
+# tests/: every step's snapshot test, the malformed-input corpus against every step,
+# unit tests, and checks of the harness itself. See tests/README.md.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(image_compare image_compare.cpp)
+target_link_libraries(image_compare PRIVATE ase_common_viewer)
+
+add_executable(unit_image unit/image_test.cpp)
+target_link_libraries(unit_image PRIVATE ase_common_viewer GTest::gtest_main)
+target_compile_definitions(unit_image PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(unit_image TEST_PREFIX "unit.image." DISCOVERY_TIMEOUT 30)
+
+set(GOLDEN_DIR ${CMAKE_SOURCE_DIR}/tests/golden)
+set(OUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+
+# add_snapshot(STEP NAME [ARGS...]): renders (or prints) STEP and compares it with
+# tests/golden/STEP/NAME.png (.txt for text steps). The test is called STEP for the
+# "default" golden and STEP.NAME for the others.
+function(add_snapshot step name)
+  get_target_property(kind ${step} ASE_STEP_KIND)
+  if(kind STREQUAL "text")
+    set(golden ${GOLDEN_DIR}/${step}/${name}.txt)
+  else()
+    set(golden ${GOLDEN_DIR}/${step}/${name}.png)
+    set(kind image)
+  endif()
+  set(test_name ${step}.${name})
+  if(name STREQUAL "default")
+    set(test_name ${step})
+  endif()
+  add_test(NAME ${test_name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh ${kind} $<TARGET_FILE:${step}> ${golden}
+                   ${OUT_DIR}/${step} ${ARGN})
+  set_tests_properties(${test_name} PROPERTIES
+    ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>" LABELS "snapshot")
+endfunction()
+
+foreach(step IN LISTS ASE_STEPS)
+  get_target_property(kind ${step} ASE_STEP_KIND)
+  string(SUBSTRING ${step} 3 2 number)
+
+  # The lesson model as the step shows it.
+  add_snapshot(${step} default)
+
+  # Every broken file of tests/malformed/ against this step.
+  add_test(NAME malformed.${step}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:${step}> ${step} ${kind}
+                   ${OUT_DIR}/malformed/${step})
+  set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
+
+  # The step's own copy of the text helpers.
+  add_executable(unit_${step} unit/reader_test.cpp ${CMAKE_SOURCE_DIR}/steps/${step}/ase_reader.cpp)
+  target_include_directories(unit_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
+  target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number})
+  target_link_libraries(unit_${step} PRIVATE ase_common_core GTest::gtest_main)
+  gtest_discover_tests(unit_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+endforeach()
+
+# Lesson 1.6 moves the code behind an interface; the picture must not change.
+add_test(NAME asa06_object.same_as_asa05
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh image $<TARGET_FILE:asa06_object>
+                 ${GOLDEN_DIR}/asa05_viewer_pyramid/default.png ${OUT_DIR}/asa06_object/same_as_asa05)
+set_tests_properties(asa06_object.same_as_asa05 PROPERTIES
+  ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>" LABELS "snapshot")
+
+# The same render twice, and on one llvmpipe thread, gives the same pixels.
+add_test(NAME harness.determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:asa06_object>
+                 $<TARGET_FILE:image_compare> ${OUT_DIR}/determinism)
+
+# A golden with a region painted over must make the snapshot test fail.
+add_test(NAME harness.catches_changed_golden
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/changed_golden.sh $<TARGET_FILE:asa05_viewer_pyramid>
+                 $<TARGET_FILE:image_compare> ${GOLDEN_DIR}/asa05_viewer_pyramid/default.png ${OUT_DIR}/changed_golden)
+
+# The window backend under Xvfb takes the same picture as the headless golden.
+add_test(NAME harness.window_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_xvfb.sh $<TARGET_FILE:asa05_viewer_pyramid>
+                 $<TARGET_FILE:image_compare> ${GOLDEN_DIR}/asa05_viewer_pyramid/default.png ${OUT_DIR}/window_xvfb)
+
+# Every step folder has its target, README, docs page and golden.
+add_test(NAME harness.steps_complete
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/steps_complete.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)

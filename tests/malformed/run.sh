@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# tests/malformed/run.sh - runs one step's executable on every case of cases.txt.
+#
+#   run.sh STEP_EXE STEP_NAME KIND WORK_DIR     (KIND: text or viewer)
+#
+# Checks, per case: no crash (exit >= 128) or hang (10 s guard); for an expected
+# error from this step on, exit 1 and exactly one stderr line "PATH:LINE: error: WHAT";
+# for an ok case, exit 0. Prints one line per case with its time.
+set -u
+exe=$1 step=$2 kind=$3 work=$4
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$work"
+step_number=${step:3:2}
+
+# The cases made at run time.
+pyramid="$here/../../models/asa00_pyramid.ASE"
+make_case() {
+  case $1 in
+    MISSING_FILE) echo "$work/no_such_file.ASE" ;;
+    DIRECTORY) mkdir -p "$work/a_directory.ASE"; echo "$work/a_directory.ASE" ;;
+    LONG_COMMENT)
+      { head -1 "$pyramid"; printf '*COMMENT "'; head -c 3000000 /dev/zero | tr '\0' 'x'; printf '"\n'; tail -n +3 "$pyramid"; } > "$work/long_comment.ASE"
+      echo "$work/long_comment.ASE" ;;
+    LONG_NUMBER)
+      { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$work/long_number.ASE"
+      echo "$work/long_number.ASE" ;;
+    *) echo "$here/$1" ;;
+  esac
+}
+
+failures=0 count=0
+while read -r name expect from; do
+  case $name in ''|'#'*) continue ;; esac
+  count=$((count + 1))
+  path=$(make_case "$name")
+  args=("$path")
+  [ "$kind" = viewer ] && args+=(--headless --size 64x64 --screenshot "$work/out.png")
+  [ "$kind" = text ] && args+=(--out "$work/out.txt")
+  start=$(date +%s%N)
+  timeout 10 "$exe" "${args[@]}" > "$work/stdout" 2> "$work/stderr"
+  status=$?
+  ms=$(( ($(date +%s%N) - start) / 1000000 ))
+  lines=$(wc -l < "$work/stderr")
+  first=$(head -1 "$work/stderr")
+  verdict=ok
+  if [ $status -ge 124 ]; then
+    verdict="crashed or hung (exit $status)"
+  elif [ "$expect" = ok ]; then
+    [ $status -eq 0 ] && [ "$lines" -eq 0 ] || verdict="should load, but exit $status: $first"
+  elif [ "$step_number" -ge "${from:3:2}" ] || [ $status -ne 0 ]; then
+    # An error (required from FROM on, allowed before it) must be one well-formed line.
+    if [ $status -ne 1 ]; then verdict="should fail with exit 1, got $status"
+    elif [ "$lines" -ne 1 ]; then verdict="stderr should be one line, has $lines: $(head -3 "$work/stderr" | tr '\n' '|')"
+    else
+      case $first in
+        "$path":[0-9]*": error: "?*) ;;
+        *) verdict="error line not 'PATH:LINE: error: WHAT': $first" ;;
+      esac
+    fi
+  fi
+  if [ "$verdict" = ok ]; then
+    printf '  pass  %-32s %5d ms  exit %d  %s\n' "$name" "$ms" "$status" "${first#"$path"}"
+  else
+    printf '  FAIL  %-32s %5d ms  %s\n' "$name" "$ms" "$verdict"
+    failures=$((failures + 1))
+  fi
+done < "$here/cases.txt"
+
+echo "$step: $((count - failures)) of $count malformed-input cases pass"
+[ $failures -eq 0 ]

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# tests/steps_complete.sh SOURCE_DIR BIN_DIR
+# Every folder in steps/ must have: an executable built from it, a README.md, a
+# docs page docs/STEP.md, and at least one golden in tests/golden/STEP/.
+set -u
+src=$1 bin=$2
+missing=0 count=0
+for dir in "$src"/steps/*/; do
+  step=$(basename "$dir")
+  count=$((count + 1))
+  problems=()
+  [ -x "$bin/$step" ] || problems+=("no executable $bin/$step (add_step($step) in CMakeLists.txt?)")
+  [ -f "$dir/README.md" ] || problems+=("no steps/$step/README.md")
+  [ -f "$src/docs/$step.md" ] || problems+=("no docs/$step.md")
+  ls "$src/tests/golden/$step/"*.png "$src/tests/golden/$step/"*.txt > /dev/null 2>&1 || problems+=("no golden in tests/golden/$step/")
+  grep -q "add_step($step" "$src/CMakeLists.txt" || problems+=("not listed in CMakeLists.txt")
+  if [ ${#problems[@]} -eq 0 ]; then
+    echo "  complete  $step"
+  else
+    for p in "${problems[@]}"; do echo "  MISSING   $step: $p"; done
+    missing=$((missing + 1))
+  fi
+done
+echo "$((count - missing)) of $count steps complete"
+[ $count -gt 0 ] && [ $missing -eq 0 ]
