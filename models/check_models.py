@@ -11,13 +11,18 @@ For each *GEOMOBJECT it checks
     *TM_ROTANGLE (Max's left-handed angle) describe the same rotation;
   * the winding: no degenerate triangle, neighbouring triangles agree on their
     orientation, and the triangles face outward: (B - A) x (C - A) points out of
-    the solid (positive volume, and a point just in front of a face lies outside);
+    the solid (every connected piece of the mesh has a positive signed volume);
   * the normals: in object space, as Max writes them (rotated by the NODE_TM
     they match the world-space geometry);
   * the texture mapping: no mirrored triangle in UV space, a bitmap that exists
-    next to the file.
+    next to the file; for asa00_orientation.bmp also that the image stands
+    upright on the side faces and that UV (0, 1) is its red top-left corner.
 It prints what it found (counts, how many texture vertices serve more than one
 position vertex) and exits with status 1 if a check failed.
+
+It is strict on purpose, for the project's own models: solids, nodes neither
+scaled nor mirrored. Real exports break some of these rules (a scaled node, a
+room modelled to be seen from inside) without being wrong.
 
 Python 3 standard library only. The parser is a sketch for checking, not the
 lessons' parser: it trusts the file to be laid out like an export.
@@ -214,9 +219,10 @@ def check_object(report, obj, material_count):
     for entry in face_list.all("*MESH_FACE"):
         parts = entry.args.replace(":", " ").split()
         a, b, c = int(parts[2]), int(parts[4]), int(parts[6])
-        if report.require(all(0 <= i < nv for i in (a, b, c)), entry.line,
-                          '"%s": face uses a vertex out of range 0..%d' % (name, nv - 1)):
-            faces.append((a, b, c))
+        if not report.require(all(0 <= i < nv for i in (a, b, c)), entry.line,
+                              '"%s": face uses a vertex out of range 0..%d' % (name, nv - 1)):
+            continue
+        faces.append((a, b, c))
         va, vb, vc = (vertices[i] for i in (a, b, c))
         report.require(length(cross(sub(vb, va), sub(vc, va))) > 1e-6, entry.line,
                        '"%s": degenerate face' % name)
@@ -248,7 +254,7 @@ def check_object(report, obj, material_count):
         report.require(mirrored == 0, mesh.line, '"%s": %d faces have a mirrored mapping' % (name, mirrored))
         summary["tverts"] = nt
         summary["shared_tverts"] = sum(1 for vs in positions_of.values() if len(vs) > 1)
-        summary["mapping"] = (vertices, faces, tverts, tfaces)
+        summary["mapping"] = (vertices, faces, tverts, tfaces, mesh.find("*MESH_TFACELIST").line)
 
     normals = mesh.find("*MESH_NORMALS")
     if normals is not None:
@@ -288,7 +294,8 @@ def check_object(report, obj, material_count):
 
 def check_texture_orientation(report, summary, bitmap_path):
     """For the orientation texture: upright on the side faces, red at the top left."""
-    vertices, faces, tverts, tfaces = summary["mapping"]
+    vertices, faces, tverts, tfaces, tface_line = summary["mapping"]
+    not_upright = 0
     for (a, b, c), (ta, tb, tc) in zip(faces, tfaces):
         pa, pb, pc = vertices[a], vertices[b], vertices[c]
         normal = cross(sub(pb, pa), sub(pc, pa))
@@ -300,28 +307,33 @@ def check_texture_orientation(report, summary, bitmap_path):
         det = du1 * dv2 - du2 * dv1
         e1, e2 = sub(pb, pa), sub(pc, pa)
         up = [(-du2 * e1[k] + du1 * e2[k]) / det for k in range(3)]
-        report.require(up[2] > 0.99 * length(up), 0,
-                       '"%s": the image is not upright on a side face (v grows along %s)'
-                       % (summary["name"], [round(x, 3) for x in up]))
+        not_upright += up[2] <= 0.99 * length(up)
+    report.require(not_upright == 0, tface_line, '"%s": the image is not upright on %d side faces'
+                   % (summary["name"], not_upright))
 
+    # The image itself, read the way Max reads UVs: v = 0 is the bottom row.
+    # A BMP with a positive height stores its rows bottom row first.
+    bitmap = Report(bitmap_path)
     with open(bitmap_path, "rb") as f:
         data = f.read()
     offset, = struct.unpack_from("<I", data, 10)
-    width, height, bpp = struct.unpack_from("<iiH", data, 18)[0], struct.unpack_from("<i", data, 22)[0], \
-        struct.unpack_from("<H", data, 28)[0]
-    report.require(bpp == 24 and height > 0, 0, "expected a bottom-up 24-bit BMP")
+    width, height, _, bpp = struct.unpack_from("<iiHH", data, 18)
+    if not bitmap.require(bpp == 24 and height > 0, 0, "expected a bottom-up 24-bit BMP"):
+        return bitmap.errors
+    row_size = (3 * width + 3) // 4 * 4
 
-    def color_at(u, v):  # Max's convention: v = 0 is the bottom row of the image
-        x, y_from_bottom = int(u * (width - 1)), int(v * (height - 1))
-        row_size = (3 * width + 3) // 4 * 4
-        b, g, r = data[offset + y_from_bottom * row_size + 3 * x: offset + y_from_bottom * row_size + 3 * x + 3]
+    def color_at(u, v):
+        start = offset + int(v * (height - 1)) * row_size + 3 * int(u * (width - 1))
+        b, g, r = data[start:start + 3]
         return r, g, b
 
     r, g, b = color_at(0.02, 0.98)
-    report.require(r > 150 and g < 80 and b < 80, 0, "the texture's top-left corner is not red: %s" % ((r, g, b),))
-    r, g, b = color_at(0.98, 0.02)
-    report.require(r > 150 and g > 150 and b < 80, 0, "the texture's bottom-right corner is not yellow: %s"
+    bitmap.require(r > 150 and g < 80 and b < 80, 0, "UV (0, 1) should be the red top-left corner, is %s"
                    % ((r, g, b),))
+    r, g, b = color_at(0.98, 0.02)
+    bitmap.require(r > 150 and g > 150 and b < 80, 0, "UV (1, 0) should be the yellow bottom-right corner, is %s"
+                   % ((r, g, b),))
+    return bitmap.errors
 
 
 def check_file(path):
@@ -364,7 +376,8 @@ def check_file(path):
         if s["tverts"]:
             line += "  tverts %d (%d used by more than one vertex)" % (s["tverts"], s["shared_tverts"])
             if bitmaps and os.path.basename(bitmaps[0]) == "asa00_orientation.bmp":
-                check_texture_orientation(report, s, bitmaps[0])
+                bitmap_errors = check_texture_orientation(report, s, bitmaps[0])
+                report.errors += bitmap_errors
         print(line)
     print("  total: %d objects, %d vertices, %d faces, %d materials, %s"
           % (len(root.all("*GEOMOBJECT")), totals[0], totals[1], len(materials),

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Write every model of the lesson series into this folder.
 
-    python3 models/make_models.py        (from any directory)
+    python3 models/make_models.py             (from any directory)
+    python3 models/make_models.py --out DIR   (write elsewhere, e.g. to compare)
 
 The files imitate what 3ds Max's ASCII exporter (AsciiExport 2.00) writes, so
 that the lessons can be tested on known geometry before they meet the real
@@ -21,6 +22,7 @@ Python 3 standard library only. The output is deterministic: running the
 script twice gives identical files.
 """
 
+import argparse
 import math
 import os
 import struct
@@ -28,7 +30,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import List, Optional, Sequence, Tuple
 
-OUT_DIR = os.path.dirname(os.path.abspath(__file__))
+OUT_DIR = os.path.dirname(os.path.abspath(__file__))  # changed by --out
 
 # One fixed export date keeps the files reproducible.
 EXPORT_DATE = "Sun Dec 13 12:00:00 2026"
@@ -102,27 +104,18 @@ def rotation_to_max_axis_angle(m: Mat3):
     angle 0.5236). For the same rotation Max sometimes writes the equivalent
     pair (-axis, 2*pi - angle); we always write the angle in [0, pi].
     """
-    # Quaternion of the right-handed rotation; column j of R is row j of m.
-    r = [[m[j][i] for j in range(3)] for i in range(3)]
-    trace = r[0][0] + r[1][1] + r[2][2]
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        w, x, y, z = 0.25 * s, (r[2][1] - r[1][2]) / s, (r[0][2] - r[2][0]) / s, (r[1][0] - r[0][1]) / s
-    elif r[0][0] > r[1][1] and r[0][0] > r[2][2]:
-        s = 2.0 * math.sqrt(1.0 + r[0][0] - r[1][1] - r[2][2])
-        w, x, y, z = (r[2][1] - r[1][2]) / s, 0.25 * s, (r[0][1] + r[1][0]) / s, (r[0][2] + r[2][0]) / s
-    elif r[1][1] > r[2][2]:
-        s = 2.0 * math.sqrt(1.0 + r[1][1] - r[0][0] - r[2][2])
-        w, x, y, z = (r[0][2] - r[2][0]) / s, (r[0][1] + r[1][0]) / s, 0.25 * s, (r[1][2] + r[2][1]) / s
-    else:
-        s = 2.0 * math.sqrt(1.0 + r[2][2] - r[0][0] - r[1][1])
-        w, x, y, z = (r[1][0] - r[0][1]) / s, (r[0][2] + r[2][0]) / s, (r[1][2] + r[2][1]) / s, 0.25 * s
-    if w < 0.0:
-        w, x, y, z = -w, -x, -y, -z
-    angle = 2.0 * math.acos(min(1.0, w))
+    r = [[m[j][i] for j in range(3)] for i in range(3)]  # column j of R is row j of m
+    cos_angle = max(-1.0, min(1.0, (r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0))
+    angle = math.acos(cos_angle)
     if angle < 1e-6:
         return (0.0, 0.0, 0.0), 0.0  # Max writes an all-zero axis for "no rotation"
-    axis = normalize((x, y, z))
+    if angle > math.pi - 1e-6:
+        # Half a turn: R + I = 2 k k^T, so its longest column points along k.
+        columns = [(r[0][j] + (j == 0), r[1][j] + (j == 1), r[2][j] + (j == 2)) for j in range(3)]
+        axis = normalize(max(columns, key=lambda col: dot(col, col)))
+    else:
+        # The antisymmetric part of R is sin(angle) times the cross-product matrix of k.
+        axis = normalize((r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]))
     return (-axis[0], -axis[1], -axis[2]), angle
 
 
@@ -147,15 +140,6 @@ class Mesh:
     faces: List[Face] = field(default_factory=list)
     tverts: List[Vec3] = field(default_factory=list)    # u, v, w; v = 0 is the image's bottom
     tfaces: List[Tuple[int, int, int]] = field(default_factory=list)
-
-    def append(self, other: "Mesh"):
-        """Merge another mesh into this one (one Max object, several elements)."""
-        base, tbase = len(self.vertices), len(self.tverts)
-        self.vertices += other.vertices
-        self.faces += [Face(f.a + base, f.b + base, f.c + base, f.edges, f.smoothing, f.mtlid)
-                       for f in other.faces]
-        self.tverts += other.tverts
-        self.tfaces += [(a + tbase, b + tbase, c + tbase) for a, b, c in other.tfaces]
 
 
 @dataclass
@@ -761,6 +745,15 @@ def bezier_point(grid, u, v) -> Vec3:
     return p
 
 
+def weld(mesh: Mesh, index_of: dict, p: Vec3) -> int:
+    """Index of the vertex at p, added to the mesh unless one prints the same."""
+    key = f4s(p)
+    if key not in index_of:
+        index_of[key] = len(mesh.vertices)
+        mesh.vertices.append(p)
+    return index_of[key]
+
+
 def teapot_mesh(size: float, steps: int) -> Mesh:
     """Tessellate each patch into steps x steps quads.
 
@@ -771,19 +764,11 @@ def teapot_mesh(size: float, steps: int) -> Mesh:
     """
     mesh = Mesh()
     for element in TEAPOT_ELEMENTS:
-        index_of = {}
-
-        def vertex(p):
-            key = f4s(p)
-            if key not in index_of:
-                index_of[key] = len(mesh.vertices)
-                mesh.vertices.append(p)
-            return index_of[key]
-
+        index_of = {}  # welding happens within an element only
         for part in element:
             for patch in TEAPOT_PATCHES[part]:
                 grid = teapot_patch(patch)
-                ids = [[vertex(scale(bezier_point(grid, c / steps, r / steps), size))
+                ids = [[weld(mesh, index_of, scale(bezier_point(grid, c / steps, r / steps), size))
                         for c in range(steps + 1)] for r in range(steps + 1)]
                 for r in range(steps):
                     for c in range(steps):
@@ -832,15 +817,15 @@ class Image:
                             self.fill_rect(x - margin, y - margin,
                                            x + pixel + margin, y + pixel + margin, ink)
 
-    def draw_up_arrow(self, cx, tip_y, length, color, outline):
-        head = length * 2 // 5
-        for margin, ink in ((outline, BLACK), (0, color)):
-            half_shaft = length // 12 + margin
-            self.fill_rect(cx - half_shaft, tip_y + head - margin, cx + half_shaft + 1,
-                           tip_y + length + margin, ink)
-            for dy in range(-2 * margin, head + margin):  # the head widens downwards
-                half = (dy + 2 * margin) * 2 // 3
-                self.fill_rect(cx - half, tip_y + dy, cx + half + 1, tip_y + dy + 1, ink)
+    def draw_up_arrow(self, cx, top, height, color, outline):
+        """A triangular head over a shaft, with a black rim `outline` pixels wide."""
+        head = height * 2 // 5  # the head is the upper 40 %
+        for grow, ink in ((outline, BLACK), (0, color)):
+            half_shaft = height // 12 + grow
+            self.fill_rect(cx - half_shaft, top + head - grow, cx + half_shaft + 1, top + height + grow, ink)
+            for y in range(top - 2 * grow, top + head + grow):
+                half = (y - top + 2 * grow) * 2 // 3  # 2 pixels wider every 3 rows
+                self.fill_rect(cx - half, y, cx + half + 1, y + 1, ink)
 
     def save_bmp(self, file_name):
         """Uncompressed 24-bit BMP: BGR pixels, rows stored bottom row first."""
@@ -872,7 +857,7 @@ def make_orientation_image(file_name):
     for label, x, y, color in quadrants:
         image.fill_rect(x, y, x + half, y + half, color)
         image.draw_text(label, x + half // 2, y + half // 2, pixel=6, color=WHITE, outline=2)
-    image.draw_up_arrow(half, tip_y=92, length=72, color=WHITE, outline=2)
+    image.draw_up_arrow(half, top=92, height=72, color=WHITE, outline=2)
     image.save_bmp(file_name)
 
 
@@ -881,7 +866,7 @@ def make_orientation_image(file_name):
 # ---------------------------------------------------------------------------
 
 def default_material(name, diffuse, **extra) -> Material:
-    """Max's habit: ambient a darker copy of the diffuse colour."""
+    """A Standard material whose ambient is a darker copy of the diffuse colour."""
     return Material(name, ambient=scale(diffuse, 0.6), diffuse=diffuse, **extra)
 
 
@@ -902,7 +887,7 @@ def make_pyramid():
 
 
 def make_teapot():
-    """The Utah teapot, 12 Max units to one teapot unit: about 78 wide, 38 tall."""
+    """The Utah teapot, 12 Max units to one teapot unit: about 77 wide, 38 tall."""
     check_teapot_data()
     material = default_material("Teapot", (0.7529, 0.3412, 0.1882), shine=0.25, shine_strength=0.6)
     write_ase("asa00_teapot.ASE", [material],
@@ -998,6 +983,11 @@ def make_textured():
 
 
 def main():
+    global OUT_DIR
+    parser = argparse.ArgumentParser(description="Write the lesson models.")
+    parser.add_argument("--out", default=OUT_DIR, help="output folder (default: this script's folder)")
+    OUT_DIR = parser.parse_args().out
+    os.makedirs(OUT_DIR, exist_ok=True)
     make_pyramid()
     make_teapot()
     make_torus()
