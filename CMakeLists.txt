@@ -57,5 +57,7 @@ add_step(asa03_struct TEXT)
 add_step(asa04_viewer_basic)
 add_step(asa05_viewer_pyramid)
 add_step(asa06_object)
+add_step(asa11_geo_single)
+add_step(asa12_geo_multi)
 
 add_subdirectory(tests)
