@@ -59,5 +59,6 @@ add_step(asa05_viewer_pyramid)
 add_step(asa06_object)
 add_step(asa11_geo_single)
 add_step(asa12_geo_multi)
+add_step(asa13_texture)
 
 add_subdirectory(tests)

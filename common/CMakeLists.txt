@@ -27,5 +27,5 @@ target_compile_options(ase_common_core PUBLIC ${ASE_WARNINGS})
 
 add_library(ase_common_viewer STATIC
   app.cpp window.cpp headless.cpp camera.cpp grid.cpp
-  shader.cpp renderer.cpp image.cpp)
+  shader.cpp renderer.cpp image.cpp texture.cpp)
 target_link_libraries(ase_common_viewer PUBLIC ase_common_core glad_gl glm::glm glfw PkgConfig::OSMESA PkgConfig::STB)

@@ -31,6 +31,8 @@ in vec3 vWorld;
 in vec2 vUV;
 uniform vec3 uEye;
 uniform vec3 uColor;
+uniform bool uTextured;
+uniform sampler2D uTexture;
 out vec4 fragColor;
 void main() {
     vec3 toEye = normalize(uEye - vWorld);
@@ -39,7 +41,8 @@ void main() {
     if (dot(n, toEye) < 0.0) n = -n;
     const vec3 toLight = normalize(vec3(0.35, 0.8, -0.55));  // from above, front right
     float light = 0.22 + 0.55 * max(dot(n, toLight), 0.0) + 0.23 * max(dot(n, toEye), 0.0);
-    fragColor = vec4(uColor * light, 1.0);
+    vec3 base = uTextured ? texture(uTexture, vUV).rgb : uColor;
+    fragColor = vec4(base * light, 1.0);
 }
 )";
 
@@ -100,6 +103,10 @@ Renderer::Renderer() {
     viewProjLoc_ = glGetUniformLocation(program_, "uViewProj");
     eyeLoc_ = glGetUniformLocation(program_, "uEye");
     colorLoc_ = glGetUniformLocation(program_, "uColor");
+    texturedLoc_ = glGetUniformLocation(program_, "uTextured");
+    glUseProgram(program_);
+    glUniform1i(glGetUniformLocation(program_, "uTexture"), 0);  // texture unit 0
+    glUseProgram(0);
 }
 
 Renderer::~Renderer() { glDeleteProgram(program_); }
@@ -112,10 +119,17 @@ void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, co
     glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
 }
 
-void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color) {
+void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture) {
     glUniformMatrix4fv(worldLoc_, 1, GL_FALSE, glm::value_ptr(world));
     glUniform3fv(colorLoc_, 1, glm::value_ptr(color));
+    bool textured = texture != nullptr && !texture->Empty();
+    glUniform1i(texturedLoc_, textured ? 1 : 0);
+    if (textured) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture->Id());
+    }
     mesh.Draw();
+    if (textured) glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void Renderer::EndScene() {

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "common/gl.h"
+#include "common/texture.h"
 
 namespace ase {
 
@@ -49,12 +50,13 @@ public:
     ~Renderer();
 
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
-    void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color);
+    // Draws with a flat colour, or with a texture (which then replaces the colour).
+    void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
     void EndScene();
 
 private:
     GLuint program_ = 0;
-    GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1;
+    GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1, texturedLoc_ = -1;
 };
 
 // Render state every frame starts from: depth test, back faces culled, and

@@ -195,6 +195,7 @@ const glm::vec3 kPartColors[] = {{0.89f, 0.72f, 0.36f}, {0.45f, 0.66f, 0.86f}, {
                                  {0.45f, 0.78f, 0.74f}, {0.86f, 0.60f, 0.70f}};
 }
 
+namespace {
 // Lesson 2.2: what the model is made of, one line a part (the first 30 of them).
 void PrintParts(const AseFile& file) {
     size_t vertices = 0, faces = 0;
@@ -207,6 +208,7 @@ void PrintParts(const AseFile& file) {
     }
     if (file.geometries.size() > 30) std::printf("  ... and %zu more\n", file.geometries.size() - 30);
 }
+}  // namespace
 
 void AseModel::Create(const std::string& path) {
     file_ = LoadAseFile(path);
