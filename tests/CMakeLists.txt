@@ -11,6 +11,14 @@ target_link_libraries(unit_image PRIVATE ase_common_viewer GTest::gtest_main)
 target_compile_definitions(unit_image PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_image TEST_PREFIX "unit.image." DISCOVERY_TIMEOUT 30)
 
+# The real exports of other people (../shared/CONVENTIONS.md section 5), read in place.
+set(ASE_CORPUS_DIR ${CMAKE_SOURCE_DIR}/../shared/corpus CACHE PATH "The shared corpus of real ASE files")
+get_filename_component(ASE_CORPUS_DIR ${ASE_CORPUS_DIR} ABSOLUTE)
+if(NOT EXISTS ${ASE_CORPUS_DIR}/MANIFEST.md)
+  message(WARNING "No corpus at ${ASE_CORPUS_DIR}: the tests on real files will fail")
+endif()
+set(CORPUS ${ASE_CORPUS_DIR})
+
 set(GOLDEN_DIR ${CMAKE_SOURCE_DIR}/tests/golden)
 set(OUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 
@@ -55,7 +63,32 @@ foreach(step IN LISTS ASE_STEPS)
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number})
   target_link_libraries(unit_${step} PRIVATE ase_common_core GTest::gtest_main)
   gtest_discover_tests(unit_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+
+  if(number GREATER_EQUAL 11)
+    # Lesson 2.1 on: every GEOMOBJECT is found (the step's own parser).
+    add_executable(unit_geometry_${step} unit/geometry_count_test.cpp
+                   ${CMAKE_SOURCE_DIR}/steps/${step}/ase_model.cpp ${CMAKE_SOURCE_DIR}/steps/${step}/ase_reader.cpp)
+    target_include_directories(unit_geometry_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
+    target_compile_definitions(unit_geometry_${step} PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
+    target_link_libraries(unit_geometry_${step} PRIVATE ase_common_viewer GTest::gtest_main)
+    gtest_discover_tests(unit_geometry_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+  endif()
+  if(number GREATER_EQUAL 13)
+    # Lesson 2.3 on: every real export of the corpus loads and renders.
+    add_test(NAME corpus.${step}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus.sh $<TARGET_FILE:${step}> ${ASE_CORPUS_DIR}
+                     ${OUT_DIR}/corpus/${step})
+    set_tests_properties(corpus.${step} PROPERTIES LABELS "corpus")
+  endif()
 endforeach()
+
+# More lesson models and real files, per step.
+add_snapshot(asa11_geo_single torus ${CMAKE_SOURCE_DIR}/models/asa00_torus.ASE)
+add_snapshot(asa12_geo_multi motion_capture_parts ${CORPUS}/assimp/test/models/ASE/MotionCaptureROM.ase)
+add_snapshot(asa13_texture multi_cameras ${CORPUS}/BG_DX/data/model/MultiCameras.ase)
+add_snapshot(asa13_texture palmtree ${CORPUS}/WGA2OutdoorsEditor/Data/Source/Terrain/Objects/palmtree.ASE)
+add_snapshot(asa13_texture hanged_man ${CORPUS}/tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase)
 
 # Lesson 1.6 moves the code behind an interface; the picture must not change.
 add_test(NAME asa06_object.same_as_asa05

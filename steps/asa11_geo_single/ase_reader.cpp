@@ -167,12 +167,19 @@ std::string_view ValueScanner::NextToken(const char* what) {
     return token;
 }
 
+// Some exporters write "+2.0000"; std::from_chars reads no '+', so drop it.
+std::string_view WithoutPlus(std::string_view token) {
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+    return token;
+}
+
 int ValueScanner::Int(const char* what) {
     std::string_view token = NextToken(what);
     int value = 0;
-    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    std::string_view digits = WithoutPlus(token);
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) Fail(std::string(what) + " '" + Shorten(token) + "' is out of range");
-    if (ec != std::errc() || end != token.data() + token.size())
+    if (ec != std::errc() || end != digits.data() + digits.size())
         Fail(std::string("expected a whole number for ") + what + ", found '" + Shorten(token) + "'");
     return value;
 }
@@ -180,9 +187,10 @@ int ValueScanner::Int(const char* what) {
 float ValueScanner::Float(const char* what) {
     std::string_view token = NextToken(what);
     float value = 0;
-    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    std::string_view digits = WithoutPlus(token);
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) Fail(std::string(what) + " '" + Shorten(token) + "' is out of range");
-    if (ec != std::errc() || end != token.data() + token.size())
+    if (ec != std::errc() || end != digits.data() + digits.size())
         Fail(std::string("expected a number for ") + what + ", found '" + Shorten(token) + "'");
     if (!std::isfinite(value)) Fail(std::string(what) + " is not a finite number ('" + Shorten(token) + "')");
     return value;

@@ -406,7 +406,7 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
         } else if (textures[i].Load(search.found, why)) {
             continue;
         } else {
-            why = search.found + ": " + why;
+            why = "(found as " + search.found + ") cannot be used: " + why;
         }
         std::fprintf(stderr, "%s:%d: warning: bitmap \"%s\" %s; showing a checker instead\n", path.c_str(),
                      material.bitmapLine, material.bitmap.c_str(), why.c_str());

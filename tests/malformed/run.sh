@@ -12,18 +12,22 @@ here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work"
 step_number=${step:3:2}
 
-# The cases made at run time.
+# The cases made at run time, once for all steps (in the folder above WORK_DIR).
 pyramid="$here/../../models/asa00_pyramid.ASE"
+made="$work/../generated"
+mkdir -p "$made"
 make_case() {
   case $1 in
-    MISSING_FILE) echo "$work/no_such_file.ASE" ;;
-    DIRECTORY) mkdir -p "$work/a_directory.ASE"; echo "$work/a_directory.ASE" ;;
-    LONG_COMMENT)
-      { head -1 "$pyramid"; printf '*COMMENT "'; head -c 3000000 /dev/zero | tr '\0' 'x'; printf '"\n'; tail -n +3 "$pyramid"; } > "$work/long_comment.ASE"
-      echo "$work/long_comment.ASE" ;;
-    LONG_NUMBER)
-      { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$work/long_number.ASE"
-      echo "$work/long_number.ASE" ;;
+    MISSING_FILE) echo "$made/no_such_file.ASE" ;;
+    DIRECTORY) mkdir -p "$made/a_directory.ASE"; echo "$made/a_directory.ASE" ;;
+    LONG_COMMENT)  # a 3 MB line that is fine
+      [ -f "$made/long_comment.ASE" ] || { head -1 "$pyramid"; printf '*COMMENT "'; head -c 3000000 /dev/zero | tr '\0' 'x'; printf '"\n'; tail -n +3 "$pyramid"; } > "$made/long_comment.ASE.$$"
+      [ -f "$made/long_comment.ASE" ] || mv "$made/long_comment.ASE.$$" "$made/long_comment.ASE"
+      echo "$made/long_comment.ASE" ;;
+    LONG_NUMBER)  # a 3 MB number
+      [ -f "$made/long_number.ASE" ] || { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$made/long_number.ASE.$$"
+      [ -f "$made/long_number.ASE" ] || mv "$made/long_number.ASE.$$" "$made/long_number.ASE"
+      echo "$made/long_number.ASE" ;;
     *) echo "$here/$1" ;;
   esac
 }
@@ -45,8 +49,13 @@ while read -r name expect from; do
   verdict=ok
   if [ $status -ge 124 ]; then
     verdict="crashed or hung (exit $status)"
-  elif [ "$expect" = ok ]; then
+  elif [ "$expect" = ok ] || { [ "$expect" = warn ] && [ "$step_number" -lt "${from:3:2}" ]; }; then
     [ $status -eq 0 ] && [ "$lines" -eq 0 ] || verdict="should load, but exit $status: $first"
+  elif [ "$expect" = warn ]; then
+    if [ $status -ne 0 ]; then verdict="should load with a warning, but exit $status: $first"
+    elif [ "$lines" -eq 0 ]; then verdict="should warn, but stderr is empty"
+    elif grep -v -q -e "^$path:[0-9]*: warning: ." "$work/stderr"; then verdict="not all stderr lines are 'PATH:LINE: warning: WHAT': $first"
+    fi
   elif [ "$step_number" -ge "${from:3:2}" ] || [ $status -ne 0 ]; then
     # An error (required from FROM on, allowed before it) must be one well-formed line.
     if [ $status -ne 1 ]; then verdict="should fail with exit 1, got $status"

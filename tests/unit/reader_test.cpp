@@ -142,6 +142,15 @@ TEST_F(ValueScannerTest, ReadsNumbersAfterTheKey) {
     EXPECT_TRUE(values.AtEnd());
 }
 
+TEST_F(ValueScannerTest, ReadsALeadingPlusAsSomeExportersWriteIt) {
+    ase::ValueScanner values(reader_, "*MESH_VERTEX +3\t+2.0000\t-0.5");
+    EXPECT_EQ(values.Int("n"), 3);
+    EXPECT_FLOAT_EQ(values.Float("x"), 2.0f);
+    EXPECT_FLOAT_EQ(values.Float("y"), -0.5f);
+    EXPECT_NE(ErrorOf([&] { ase::ValueScanner(reader_, "*MESH_VERTEX +-1").Int("n"); }), "");
+    EXPECT_NE(ErrorOf([&] { ase::ValueScanner(reader_, "*MESH_VERTEX +").Float("x"); }), "");
+}
+
 TEST_F(ValueScannerTest, ReadsAFaceLineWithItsLabels) {
     ase::ValueScanner values(reader_, "*MESH_FACE    7:    A:    5 B:    7 C:    1 AB:    1");
     EXPECT_EQ(values.Int("face"), 7);

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# docs/carry-forward.sh STEP - carries a fix made in one step into every later step.
+# Make the change in steps/STEP/ (uncommitted), then run this: it takes that change
+# (git diff of steps/STEP/) and patches the same files of every later step that
+# copied them. A step where the patch does not apply is named; fix it by hand.
+#   bash docs/carry-forward.sh asa02
+set -eu
+cd "$(dirname "$0")/.."
+[ $# -eq 1 ] || { echo "usage: $0 STEP" >&2; exit 2; }
+from=$(basename "$(ls -d steps/"$1"*/ | head -1)")
+change=$(git diff --relative="steps/$from/" -- "steps/$from/")
+[ -n "$change" ] || { echo "no uncommitted change in steps/$from/" >&2; exit 2; }
+status=0
+for dir in $(ls -d steps/asa*/ | sort); do
+  step=$(basename "$dir")
+  [[ "$step" > "$from" ]] || continue
+  if printf '%s\n' "$change" | patch -s -p1 --dry-run -d "$dir" > /dev/null 2>&1; then
+    printf '%s\n' "$change" | patch -s -p1 -d "$dir"
+    echo "  carried into $step"
+  else
+    echo "  DOES NOT APPLY to $step: carry it by hand"
+    status=1
+  fi
+done
+exit $status

@@ -1,0 +1,39 @@
+// tests/unit/geometry_count_test.cpp - lesson 2.1: the parser finds every *GEOMOBJECT,
+// on the project's models and on real exports (compiled against each step from asa11 on).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ase_model.h"
+
+namespace {
+
+const std::string kModels = ASE_SOURCE_DIR "/models/";
+const std::string kCorpus = ASE_CORPUS_DIR "/";
+
+size_t CountIn(const std::string& path) { return ase::LoadAseFile(path).geometries.size(); }
+
+TEST(GeometryCount, OneObject) {
+    EXPECT_EQ(CountIn(kModels + "asa00_pyramid.ASE"), 1u);
+    EXPECT_EQ(CountIn(kModels + "asa00_teapot.ASE"), 1u);
+}
+
+TEST(GeometryCount, ThreeObjectsInEveryEncoding) {
+    if (!std::filesystem::exists(kCorpus)) GTEST_SKIP() << "no corpus at " << kCorpus;
+    EXPECT_EQ(CountIn(kCorpus + "assimp/test/models/ASE/ThreeCubesGreen.ASE"), 3u);
+    EXPECT_EQ(CountIn(kCorpus + "assimp/test/models/ASE/ThreeCubesGreen_UTF16LE.ASE"), 3u);
+    EXPECT_EQ(CountIn(kCorpus + "assimp/test/models/ASE/ThreeCubesGreen_UTF16BE.ASE"), 3u);
+}
+
+TEST(GeometryCount, ManyObjects) {
+    ase::AseFile robot = ase::LoadAseFile(kModels + "asa00_robot.ASE");
+    ASSERT_EQ(robot.geometries.size(), 20u);
+    EXPECT_EQ(robot.geometries.front().nodeName, "Foot_L");
+    EXPECT_EQ(robot.geometries.back().nodeName, "Hand_R");
+    if (!std::filesystem::exists(kCorpus)) GTEST_SKIP() << "no corpus at " << kCorpus;
+    // Helpers (dummies, bones) are not geometry: MotionCaptureROM has 26 meshes and 5 helpers.
+    EXPECT_EQ(CountIn(kCorpus + "assimp/test/models/ASE/MotionCaptureROM.ase"), 26u);
+    EXPECT_EQ(CountIn(kCorpus + "nlinelast/LastProject/ASE File/Map/Stage_Beta_Box.ASE"), 356u);
+}
+
+}  // namespace
