@@ -14,7 +14,7 @@ step_number=${step:3:2}
 
 # The cases made at run time, once for all steps (in the folder above WORK_DIR).
 pyramid="$here/../../models/asa00_pyramid.ASE"
-made="$work/../generated"
+made="$(cd "$work/.." && pwd)/generated"
 mkdir -p "$made"
 make_case() {
   case $1 in
