@@ -60,5 +60,7 @@ add_step(asa06_object)
 add_step(asa11_geo_single)
 add_step(asa12_geo_multi)
 add_step(asa13_texture)
+add_step(asa21_tm)
+add_step(asa22_tm_local)
 
 add_subdirectory(tests)

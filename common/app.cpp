@@ -17,8 +17,8 @@ void Context::SetTimeline(double firstFrame, double lastFrame, double framesPerS
     fps_ = framesPerSecond > 0 ? framesPerSecond : 30;
 }
 
-Viewer::Viewer(const StepInfo& step, Lesson& lesson, const ViewerOptions& options, std::string modelPath)
-    : step_(step), lesson_(lesson), options_(options), context_(std::move(modelPath)) {}
+Viewer::Viewer(const StepInfo& step, Lesson& lesson, Context context)
+    : step_(step), lesson_(lesson), context_(std::move(context)) {}
 
 Viewer::~Viewer() { Shutdown(); }
 
@@ -72,8 +72,9 @@ Image Viewer::ReadFramebuffer(int width, int height) const {
 }
 
 double Viewer::StartSeconds() const {
-    if (options_.seconds) return *options_.seconds;
-    if (options_.frame) return std::max(0.0, (*options_.frame - context_.FirstFrame()) / context_.FramesPerSecond());
+    const ViewerOptions& options = context_.Options();
+    if (options.seconds) return *options.seconds;
+    if (options.frame) return std::max(0.0, (*options.frame - context_.FirstFrame()) / context_.FramesPerSecond());
     return 0;
 }
 
@@ -101,9 +102,9 @@ bool DisplayAvailable() {
 int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
     ViewerOptions options;
     try {
-        options = ParseViewerOptions(argc, argv);
+        options = ParseViewerOptions(argc, argv, step.options);
     } catch (const UsageError& e) {
-        return ReportUsageError(step.name, e, ViewerUsage(step.name));
+        return ReportUsageError(step.name, e, ViewerUsage(step.name, step.options));
     }
     if (options.help) {
         std::printf("%s\n\n"
@@ -115,12 +116,26 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
                     "  --time SECONDS     show the scene SECONDS after its first frame\n"
                     "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
                     "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
-                    "screenshot, Esc quits. The time runs only in a window; headless runs are fixed.\n",
-                    ViewerUsage(step.name).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
+                    "screenshot, Esc quits. Space plays or pauses, , and . step a frame, [ and ] change\n"
+                    "the speed. The time runs only in a window; headless runs are fixed.\n",
+                    ViewerUsage(step.name, step.options).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
+        if (!step.options.empty()) std::printf("\nThis step's own options:\n");
+        for (const StepOption& option : step.options) {
+            std::string flag = option.flag + (option.valueName.empty() ? "" : " " + option.valueName);
+            std::printf("  %-18s %s\n", flag.c_str(), option.help.c_str());
+        }
         return 0;
     }
 
-    Viewer viewer(step, lesson, options, ResolveModelPath(options.model, step.defaultModel));
+    Context context(ResolveModelPath(options.model, step.defaultModel), options);
+    try {
+        int exitCode = 0;
+        if (lesson.RunCommand(context, exitCode)) return exitCode;
+    } catch (const InputError& e) {
+        return ReportError(e);
+    }
+
+    Viewer viewer(step, lesson, std::move(context));
     try {
         if (!options.headless) {
             if (DisplayAvailable()) {

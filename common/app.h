@@ -8,9 +8,11 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include "common/options.h"
 #include "common/renderer.h"
 
 namespace ase {
@@ -18,14 +20,19 @@ namespace ase {
 struct StepInfo {
     std::string name;          // "asa05_viewer_pyramid"
     std::string defaultModel;  // a file name in models/, e.g. "asa00_pyramid.ASE"
+    std::vector<StepOption> options = {};  // the step's own command-line options
 };
 
 // What a step's Init may read and tell the framework.
 class Context {
 public:
-    explicit Context(std::string modelPath) : modelPath_(std::move(modelPath)) {}
+    Context(std::string modelPath, ViewerOptions options) : modelPath_(std::move(modelPath)), options_(std::move(options)) {}
     // The absolute path of the model to load (command line or the step's default).
     const std::string& ModelPath() const { return modelPath_; }
+    // The step's own options (StepInfo::options) as given on the command line.
+    bool HasOption(const std::string& flag) const { return options_.stepOptions.count(flag) != 0; }
+    std::string Option(const std::string& flag) const { return HasOption(flag) ? options_.stepOptions.at(flag) : ""; }
+    const ViewerOptions& Options() const { return options_; }
     // The box the camera and the grid are fitted to.
     void SetSceneBounds(const glm::vec3& boxMin, const glm::vec3& boxMax) { min_ = boxMin; max_ = boxMax; }
     // The scene's frames, for --frame N and the window's frame counter (scene steps on).
@@ -39,6 +46,7 @@ public:
 
 private:
     std::string modelPath_;
+    ViewerOptions options_;
     glm::vec3 min_{-1.0f}, max_{1.0f};
     double firstFrame_ = 0, lastFrame_ = 0, fps_ = 30;
 };
@@ -46,6 +54,13 @@ private:
 class Lesson {
 public:
     virtual ~Lesson() = default;
+    // Before any window or GL context: a step option that only prints (asa21's
+    // --print-tm, asa25's --check) is done here; return true and set exitCode to
+    // end the run. Bad input: throw InputError.
+    virtual bool RunCommand(Context& context, int& exitCode) {
+        (void)context, (void)exitCode;
+        return false;
+    }
     // Load the model and create GPU resources. Bad input: throw InputError.
     virtual void Init(Context& context) = 0;
     // Advance to `seconds` after the scene's first frame (the clock is virtual in headless runs).

@@ -1,5 +1,6 @@
 #include "common/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -54,11 +55,16 @@ void SetModel(std::string& model, std::string_view arg) {
 
 }  // namespace
 
-ViewerOptions ParseViewerOptions(int argc, const char* const* argv) {
+ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::vector<StepOption>& stepOptions) {
     ViewerOptions o;
     ArgCursor args(argc, argv);
     while (!args.Done()) {
         std::string_view a = args.Next();
+        auto own = std::find_if(stepOptions.begin(), stepOptions.end(), [&](const StepOption& s) { return s.flag == a; });
+        if (own != stepOptions.end()) {
+            o.stepOptions[own->flag] = own->valueName.empty() ? "" : std::string(args.Value(a));
+            continue;
+        }
         if (a == "--help" || a == "-h") o.help = true;
         else if (a == "--headless") o.headless = true;
         else if (a == "--screenshot") {
@@ -85,9 +91,11 @@ TextOptions ParseTextOptions(int argc, const char* const* argv) {
     return o;
 }
 
-std::string ViewerUsage(const std::string& step) {
-    return "usage: " + step +
-           " [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS] [--help]";
+std::string ViewerUsage(const std::string& step, const std::vector<StepOption>& stepOptions) {
+    std::string usage = "usage: " + step + " [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS]";
+    for (const StepOption& option : stepOptions)
+        usage += " [" + option.flag + (option.valueName.empty() ? "" : " " + option.valueName) + "]";
+    return usage + " [--help]";
 }
 
 std::string TextUsage(const std::string& step) {

@@ -2,21 +2,30 @@
 //
 // Viewer steps (asa04 on):
 //   STEP [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
-//        [--frame N | --time SECONDS] [--help]
+//        [--frame N | --time SECONDS] [STEP OPTIONS] [--help]
 // Text steps (asa01-asa03):
 //   STEP [MODEL] [--out FILE] [--help]
 // Unknown flags and bad values throw UsageError; main prints it with the usage line.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ase {
 
 class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+};
+
+// An option of one step's own (asa21's --print-tm, asa25's --check, ...).
+struct StepOption {
+    std::string flag;       // "--print-world"
+    std::string valueName;  // "FRAME", or "" for a switch
+    std::string help;       // one line for --help
 };
 
 struct ViewerOptions {
@@ -28,6 +37,7 @@ struct ViewerOptions {
     std::optional<double> frame;    // --frame N   (a frame number of the scene)
     std::optional<double> seconds;  // --time SECONDS
     bool help = false;
+    std::map<std::string, std::string> stepOptions;  // the step's own options given: flag -> value ("" for a switch)
 };
 
 struct TextOptions {
@@ -36,10 +46,10 @@ struct TextOptions {
     bool help = false;
 };
 
-ViewerOptions ParseViewerOptions(int argc, const char* const* argv);
+ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::vector<StepOption>& stepOptions = {});
 TextOptions ParseTextOptions(int argc, const char* const* argv);
 
-std::string ViewerUsage(const std::string& step);
+std::string ViewerUsage(const std::string& step, const std::vector<StepOption>& stepOptions = {});
 std::string TextUsage(const std::string& step);
 
 // Prints "STEP: error: WHAT" and the usage line on stderr; returns the exit code for usage errors (2).

@@ -16,7 +16,7 @@ namespace ase {
 
 class Viewer {
 public:
-    Viewer(const StepInfo& step, Lesson& lesson, const ViewerOptions& options, std::string modelPath);
+    Viewer(const StepInfo& step, Lesson& lesson, Context context);
     ~Viewer();
 
     // With a current GL context: the lesson's Init, then camera and grid fitted to its bounds.
@@ -35,7 +35,7 @@ public:
     double SecondsPerFrame() const { return 1.0 / context_.FramesPerSecond(); }
 
     const StepInfo& Step() const { return step_; }
-    const ViewerOptions& Options() const { return options_; }
+    const ViewerOptions& Options() const { return context_.Options(); }
     const std::string& ModelPath() const { return context_.ModelPath(); }
     OrbitCamera& Camera() { return camera_; }
     bool wireframe = false;
@@ -44,7 +44,6 @@ public:
 private:
     StepInfo step_;
     Lesson& lesson_;
-    ViewerOptions options_;
     Context context_;
     OrbitCamera camera_;
     std::unique_ptr<Grid> grid_;

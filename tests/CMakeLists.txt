@@ -90,12 +90,28 @@ add_snapshot(asa13_texture multi_cameras ${CORPUS}/BG_DX/data/model/MultiCameras
 add_snapshot(asa13_texture palmtree ${CORPUS}/WGA2OutdoorsEditor/Data/Source/Terrain/Objects/palmtree.ASE)
 add_snapshot(asa13_texture hanged_man ${CORPUS}/tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase)
 
+# add_same_picture(STEP EARLIER GOLDEN_NAME [ARGS...]): a lesson that changes how the
+# code is built but not what it shows must render EARLIER's golden. Test STEP.same_as_EARLIER[.NAME].
+function(add_same_picture step earlier name)
+  set(test_name ${step}.same_as_${earlier})
+  if(NOT name STREQUAL "default")
+    set(test_name ${test_name}.${name})
+  endif()
+  add_test(NAME ${test_name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh image $<TARGET_FILE:${step}>
+                   ${GOLDEN_DIR}/${earlier}/${name}.png ${OUT_DIR}/${test_name} ${ARGN})
+  set_tests_properties(${test_name} PROPERTIES
+    ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>" LABELS "snapshot")
+endfunction()
+
 # Lesson 1.6 moves the code behind an interface; the picture must not change.
-add_test(NAME asa06_object.same_as_asa05
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh image $<TARGET_FILE:asa06_object>
-                 ${GOLDEN_DIR}/asa05_viewer_pyramid/default.png ${OUT_DIR}/asa06_object/same_as_asa05)
-set_tests_properties(asa06_object.same_as_asa05 PROPERTIES
-  ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>" LABELS "snapshot")
+add_same_picture(asa06_object asa05_viewer_pyramid default)
+# Lesson 3.1 reads the node matrices, which the world-space vertices already include.
+add_same_picture(asa21_tm asa13_texture default)
+add_snapshot(asa21_tm turret ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
+# Lesson 3.2 moves the vertices to local space and draws them with the world matrix.
+add_same_picture(asa22_tm_local asa21_tm default)
+add_same_picture(asa22_tm_local asa21_tm turret ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 add_test(NAME harness.determinism

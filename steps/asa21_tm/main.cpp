@@ -1,0 +1,62 @@
+// asa21_tm - lesson 3.1: node matrices.
+//
+// Every node has a *NODE_TM: its matrix in the world, written as four rows
+// (*TM_ROW0..3). The parser (ase_model.cpp) reads it into AseMesh::tmWorld with
+// the lesson's conversion to Direct3D's axes: swap rows 2 and 3, then columns 2
+// and 3. Max wrote the vertices already transformed by that matrix, so the picture
+// is the same as lesson 2.3's; --print-tm shows the matrices.
+//
+//   asa21_tm [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--print-tm]
+#include <cstdio>
+#include <memory>
+
+#include "ase_model.h"
+#include "common/app.h"
+#include "model.h"
+
+namespace {
+
+// --print-tm: each GEOMOBJECT's converted matrix, as D3DX rows (_11 _12 _13 _14 ...).
+void PrintMatrices(const ase::AseFile& file) {
+    for (const ase::AseMesh& mesh : file.geometries) {
+        std::printf("%s\n", mesh.nodeName.c_str());
+        for (int row = 0; row < 4; ++row)
+            std::printf("    %10.4f %10.4f %10.4f %10.4f\n", mesh.tmWorld[row][0], mesh.tmWorld[row][1],
+                        mesh.tmWorld[row][2], mesh.tmWorld[row][3]);
+    }
+}
+
+class ModelViewer : public ase::Lesson {
+public:
+    // --- Commands that only print -----------------------------------------------
+    bool RunCommand(ase::Context& context, int& exitCode) override {
+        if (!context.HasOption("--print-tm")) return false;
+        PrintMatrices(ase::LoadAseFile(context.ModelPath()));
+        exitCode = 0;
+        return true;
+    }
+
+    // --- Init: the creation function loads the model --------------------------
+    void Init(ase::Context& context) override {
+        model_ = ase::CreateModel(context.ModelPath());
+        context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
+    }
+
+    // --- FrameMove and Render: passed on to the model --------------------------
+    void FrameMove(double seconds) override { model_->FrameMove(seconds); }
+    void Render(ase::Renderer& renderer) override { model_->Render(renderer); }
+
+    // --- Destroy ---------------------------------------------------------------
+    void Destroy() override { model_.reset(); }
+
+private:
+    std::unique_ptr<ase::IModel> model_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ModelViewer lesson;
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_textured.ASE", {{"--print-tm", "", "print each node's matrix and exit"}}};
+    return ase::RunViewer(argc, argv, step, lesson);
+}

@@ -1,0 +1,65 @@
+// asa22_tm_local - lesson 3.2: world and local matrices.
+//
+// Nodes form a hierarchy: *NODE_PARENT names a node's parent, which may be a
+// geometry, a dummy (*HELPEROBJECT) or a camera. The parser (ase_model.cpp) keeps
+// every node, finds each parent by name, and computes the local matrix
+// local = inverse(parent's world) * world. The vertices move from world space
+// into their node's local space (v_local = inverse(world) * v_world), and the
+// model draws them with the world matrix: the picture must equal lesson 3.1's.
+//
+//   asa22_tm_local [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--print-tm]
+#include <cstdio>
+#include <memory>
+
+#include "ase_model.h"
+#include "common/app.h"
+#include "model.h"
+
+namespace {
+
+// --print-tm: every node with its parent, world and local matrix, as D3DX rows.
+void PrintMatrices(const ase::AseFile& file) {
+    for (const ase::AseNode& node : file.nodes) {
+        const char* parent = node.parent >= 0 ? file.nodes[size_t(node.parent)].name.c_str() : "(root)";
+        std::printf("%s  %s  parent %s\n", node.kind.c_str(), node.name.c_str(), parent);
+        for (int row = 0; row < 4; ++row)
+            std::printf("    world %10.4f %10.4f %10.4f %10.4f    local %10.4f %10.4f %10.4f %10.4f\n",
+                        node.tmWorld[row][0], node.tmWorld[row][1], node.tmWorld[row][2], node.tmWorld[row][3],
+                        node.tmLocal[row][0], node.tmLocal[row][1], node.tmLocal[row][2], node.tmLocal[row][3]);
+    }
+}
+
+class ModelViewer : public ase::Lesson {
+public:
+    // --- Commands that only print -----------------------------------------------
+    bool RunCommand(ase::Context& context, int& exitCode) override {
+        if (!context.HasOption("--print-tm")) return false;
+        PrintMatrices(ase::LoadAseFile(context.ModelPath()));
+        exitCode = 0;
+        return true;
+    }
+
+    // --- Init: the creation function loads the model --------------------------
+    void Init(ase::Context& context) override {
+        model_ = ase::CreateModel(context.ModelPath());
+        context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
+    }
+
+    // --- FrameMove and Render: passed on to the model --------------------------
+    void FrameMove(double seconds) override { model_->FrameMove(seconds); }
+    void Render(ase::Renderer& renderer) override { model_->Render(renderer); }
+
+    // --- Destroy ---------------------------------------------------------------
+    void Destroy() override { model_.reset(); }
+
+private:
+    std::unique_ptr<ase::IModel> model_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ModelViewer lesson;
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_textured.ASE", {{"--print-tm", "", "print each node's matrix and exit"}}};
+    return ase::RunViewer(argc, argv, step, lesson);
+}
