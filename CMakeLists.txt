@@ -62,5 +62,6 @@ add_step(asa12_geo_multi)
 add_step(asa13_texture)
 add_step(asa21_tm)
 add_step(asa22_tm_local)
+add_step(asa23_scene)
 
 add_subdirectory(tests)

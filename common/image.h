@@ -20,7 +20,7 @@ bool SavePng(const Image& image, const std::string& path);
 // Loads any image stb_image reads, converted to RGBA8. Returns false on failure.
 bool LoadImage(const std::string& path, Image& out);
 
-// The snapshot rule of ../shared/CONVENTIONS.md section 4: a pixel differs when any
+// The snapshot rule (docs/index.md, from the project conventions): a pixel differs when any
 // channel differs by more than `tolerance`/255; a comparison passes while at most
 // `maxFraction` of the pixels differ. Images of different sizes never match.
 struct ImageDiff {

@@ -60,7 +60,7 @@ private:
 };
 
 // Render state every frame starts from: depth test, back faces culled, and
-// clockwise front faces as in Direct3D (see camera.h and ../shared/CONVENTIONS.md).
+// clockwise front faces as in Direct3D (see camera.h and docs/conventions.md).
 void SetLessonRenderState();
 
 }  // namespace ase

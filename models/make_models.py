@@ -28,7 +28,7 @@ import os
 import struct
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import List, Optional, Sequence, Tuple
+from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 OUT_DIR = os.path.dirname(os.path.abspath(__file__))  # changed by --out
 
@@ -161,6 +161,21 @@ class Material:
 
 
 @dataclass
+class Animation:
+    """A node's *TM_ANIMATION: the samples as Max writes them, already thinned.
+
+    pos:   (tick, local translation) -- absolute, relative to the parent.
+    rot:   (tick, Max axis, Max angle) -- each one a rotation relative to the
+           previous sample, Max's left-handed angle (see `sample_rotation`).
+    scale: (tick, scale factors) -- written with a 0 0 0 0 scale axis.
+    An empty list means the controller has no keys: Max writes no track.
+    """
+    pos: List[Tuple[int, Vec3]] = field(default_factory=list)
+    rot: List[Tuple[int, Vec3, float]] = field(default_factory=list)
+    scale: List[Tuple[int, Vec3]] = field(default_factory=list)
+
+
+@dataclass
 class GeomObject:
     name: str
     mesh: Mesh
@@ -170,9 +185,34 @@ class GeomObject:
     # node's *WIREFRAME_COLOR; never both (checked on all 357 objects of the corpus).
     material_ref: Optional[int] = None
     wire_color: Optional[Vec3] = None
+    parent: Optional[str] = None        # *NODE_PARENT
+    scale: Vec3 = (1.0, 1.0, 1.0)       # along the node's own axes, before the rotation
+    animation: Optional[Animation] = None
+
+    def tm_rows(self) -> Mat3:
+        """*TM_ROW0..2: the images of the local axes, scale included."""
+        return tuple(scale(self.rotation[i], self.scale[i]) for i in range(3))
 
     def to_world(self, v):
-        return add(vec_mat(v, self.rotation), self.position)
+        return add(vec_mat(v, self.tm_rows()), self.position)
+
+
+@dataclass
+class HelperObject:
+    """A *HELPEROBJECT of class "Dummy": a node with a box but no mesh."""
+    name: str
+    rotation: Mat3 = IDENTITY
+    position: Vec3 = (0.0, 0.0, 0.0)
+    box_size: float = 10.0              # edge of the dummy's cube
+    parent: Optional[str] = None
+    scale: Vec3 = (1.0, 1.0, 1.0)
+    animation: Optional[Animation] = None
+
+    def tm_rows(self) -> Mat3:
+        return tuple(scale(self.rotation[i], self.scale[i]) for i in range(3))
+
+    def to_world(self, v):
+        return add(vec_mat(v, self.tm_rows()), self.position)
 
 
 @dataclass
@@ -285,22 +325,48 @@ def write_material_list(w: AseWriter, materials: Sequence[Material]):
                     write_map_diffuse(w, m.diffuse_map)
 
 
-def write_node_tm(w: AseWriter, obj: GeomObject):
+def write_node_tm(w: AseWriter, obj: Union[GeomObject, HelperObject]):
+    """The node's world matrix at the export frame (frame 0)."""
     axis, angle = rotation_to_max_axis_angle(obj.rotation)
+    rows = obj.tm_rows()
     with w.block("*NODE_TM"):
         w.line('*NODE_NAME "%s"' % obj.name)
         w.line("*INHERIT_POS 0 0 0")
         w.line("*INHERIT_ROT 0 0 0")
         w.line("*INHERIT_SCL 0 0 0")
         for i in range(3):
-            w.line("*TM_ROW%d %s" % (i, f4s(obj.rotation[i])))
+            w.line("*TM_ROW%d %s" % (i, f4s(rows[i])))
         w.line("*TM_ROW3 " + f4s(obj.position))
         w.line("*TM_POS " + f4s(obj.position))
         w.line("*TM_ROTAXIS " + f4s(axis))
         w.line("*TM_ROTANGLE " + f4(angle))
-        w.line("*TM_SCALE " + f4s((1, 1, 1)))  # our nodes are never scaled
+        # Only the robot arm's lamp is scaled, along its own axes (no scale axis).
+        w.line("*TM_SCALE " + f4s(obj.scale))
         w.line("*TM_SCALEAXIS " + f4s((0, 0, 0)))
         w.line("*TM_SCALEAXISANG 0.0000")
+
+
+def write_tm_animation(w: AseWriter, name: str, anim: Animation):
+    """*TM_ANIMATION with sampled controllers, laid out as AsciiExport 2.00 does.
+
+    Tracks come in the order position, rotation, scale; a track whose
+    controller has no keys is left out. Max separates the scale factors from
+    the scale axis with a space, not a tab (in every corpus file).
+    """
+    with w.block("*TM_ANIMATION"):
+        w.line('*NODE_NAME "%s"' % name)
+        if anim.pos:
+            with w.block("*CONTROL_POS_TRACK"):
+                for tick, p in anim.pos:
+                    w.line("*CONTROL_POS_SAMPLE %d\t%s" % (tick, f4s(p)))
+        if anim.rot:
+            with w.block("*CONTROL_ROT_TRACK"):
+                for tick, axis, angle in anim.rot:
+                    w.line("*CONTROL_ROT_SAMPLE %d\t%s\t%s" % (tick, f4s(axis), f4(angle)))
+        if anim.scale:
+            with w.block("*CONTROL_SCALE_TRACK"):
+                for tick, s in anim.scale:
+                    w.line("*CONTROL_SCALE_SAMPLE %d\t%s %s" % (tick, f4s(s), f4s((0, 0, 0, 0))))
 
 
 def smoothing_mask(groups: Sequence[int]) -> int:
@@ -388,25 +454,51 @@ def write_mesh(w: AseWriter, obj: GeomObject, options: ExportOptions):
 def write_geomobject(w: AseWriter, obj: GeomObject, options: ExportOptions):
     with w.block("*GEOMOBJECT"):
         w.line('*NODE_NAME "%s"' % obj.name)
+        if obj.parent is not None:
+            w.line('*NODE_PARENT "%s"' % obj.parent)
         write_node_tm(w, obj)
         write_mesh(w, obj, options)
         w.line("*PROP_MOTIONBLUR 0")
         w.line("*PROP_CASTSHADOW 1")
         w.line("*PROP_RECVSHADOW 1")
+        if obj.animation is not None:
+            write_tm_animation(w, obj.name, obj.animation)
         if obj.material_ref is not None:
             w.line("*MATERIAL_REF %d" % obj.material_ref)
         else:
             w.line("*WIREFRAME_COLOR " + f4s(obj.wire_color))
 
 
+def write_helperobject(w: AseWriter, obj: HelperObject):
+    """Layout as in Turret_Deploy.ASE: the box is the world-space bounding box
+    of the dummy's cube at the export frame (an axis-aligned box around the
+    turned cube, as the corpus's turned biped nubs show)."""
+    half = obj.box_size / 2.0
+    corners = [obj.to_world((x, y, z)) for x in (-half, half) for y in (-half, half) for z in (-half, half)]
+    with w.block("*HELPEROBJECT"):
+        w.line('*NODE_NAME "%s"' % obj.name)
+        if obj.parent is not None:
+            w.line('*NODE_PARENT "%s"' % obj.parent)
+        w.line('*HELPER_CLASS "Dummy"')
+        write_node_tm(w, obj)
+        w.line("*BOUNDINGBOX_MIN " + f4s([min(c[k] for c in corners) for k in range(3)]))
+        w.line("*BOUNDINGBOX_MAX " + f4s([max(c[k] for c in corners) for k in range(3)]))
+        if obj.animation is not None:
+            write_tm_animation(w, obj.name, obj.animation)
+
+
 def write_ase(file_name: str, materials: Sequence[Material],
-              objects: Sequence[GeomObject], options: ExportOptions):
+              objects: Sequence[Union[GeomObject, HelperObject]], options: ExportOptions):
+    """Nodes are written in the order given: parents before their children."""
     w = AseWriter()
     write_header(w)
     write_scene(w, file_name.rsplit(".", 1)[0] + ".max")
     write_material_list(w, materials)
     for obj in objects:
-        write_geomobject(w, obj, options)
+        if isinstance(obj, HelperObject):
+            write_helperobject(w, obj)
+        else:
+            write_geomobject(w, obj, options)
     w.save(file_name)
 
 
@@ -862,6 +954,171 @@ def make_orientation_image(file_name):
 
 
 # ---------------------------------------------------------------------------
+# Animated hierarchies: an animator's rig, evaluated and sampled like Max
+# ---------------------------------------------------------------------------
+#
+# What the exporter writes, and what a reader must therefore do (checked on
+# the corpus: see ../shared/CONVENTIONS.md section 2):
+#
+#   * local(t) = T(pos(t)) * R(t) * S(t) and world(t) = parentWorld(t) * local(t)
+#     (column vectors; in the row form used here: S, then R, then T, then the
+#     parent's world matrix).
+#   * *NODE_TM and *MESH_VERTEX are the world matrix and world positions at
+#     frame 0, the export frame.
+#   * Samples every SAMPLE_STEP frames; a sample equal to the previous one is
+#     left out, so a gap longer than the step means the value was held. The
+#     first position and scale samples are always written; the rotation track
+#     starts from identity and drops its tick-0 sample too when the node's
+#     rotation at frame 0 is the identity.
+#   * *CONTROL_ROT_SAMPLE is the rotation since the previous sample, in Max's
+#     left-handed form: axis a, angle w means glm::angleAxis(-w, a), and
+#     R_k = delta_k * R_(k-1) (column vectors).
+
+TICKS_PER_FRAME = 160   # as write_scene writes it
+LAST_FRAME = 100
+SAMPLE_STEP = 5         # frames between samples (800 ticks), as MotionCaptureROM.ase
+
+
+def transpose(m: Mat3) -> Mat3:
+    return tuple(tuple(m[j][i] for j in range(3)) for i in range(3))
+
+
+def smoothstep(u):
+    return u * u * (3.0 - 2.0 * u)
+
+
+def keyed(keys):
+    """A value keyed at frames, eased in and out between the keys.
+
+    keys: [(frame, value), ...] with a float or a tuple as value. Two equal
+    neighbouring keys hold the value between them.
+    """
+    def lerp(a, b, s):
+        if isinstance(a, tuple):
+            return tuple(x + (y - x) * s for x, y in zip(a, b))
+        return a + (b - a) * s
+
+    def at(frame):
+        if frame <= keys[0][0]:
+            return keys[0][1]
+        for (f0, v0), (f1, v1) in zip(keys, keys[1:]):
+            if frame < f1:
+                return v0 if v0 == v1 else lerp(v0, v1, smoothstep((frame - f0) / (f1 - f0)))
+            if frame == f1:
+                return v1
+        return keys[-1][1]
+
+    return at
+
+
+def constant(value):
+    return lambda frame: value
+
+
+@dataclass
+class RigNode:
+    """A node of an animated hierarchy, described the way an animator keys it.
+
+    position, rotation and scale give the local transform at a frame, relative
+    to the parent (rotation as rows, like *TM_ROW0..2). `animated` names the
+    controllers that carry keys ("pos", "rot", "scale"): Max writes a track
+    for those only. A node without mesh is a Dummy helper.
+    """
+    name: str
+    parent: Optional[str]
+    position: Callable[[float], Vec3]
+    rotation: Callable[[float], Mat3] = constant(IDENTITY)
+    scale: Callable[[float], Vec3] = constant((1.0, 1.0, 1.0))
+    animated: Tuple[str, ...] = ()
+    mesh: Optional[Mesh] = None
+    material_ref: Optional[int] = None
+    dummy_size: float = 10.0
+
+
+def rig_world(nodes: Sequence[RigNode], frame: float) -> Dict[str, Tuple[Mat3, Mat3, Vec3]]:
+    """name -> (world rotation, world rows with scale, world position) at a frame."""
+    world = {}
+    for node in nodes:
+        rot, pos, s = node.rotation(frame), node.position(frame), node.scale(frame)
+        rows = tuple(scale(rot[i], s[i]) for i in range(3))
+        if node.parent is None:
+            world[node.name] = (rot, rows, pos)
+            continue
+        parent_rot, parent_rows, parent_pos = world[node.parent]
+        # A scaled parent would shear its children; our rigs scale leaves only.
+        assert parent_rows == parent_rot, "scale only nodes without children"
+        world[node.name] = (mat_mul(rot, parent_rot), mat_mul(rows, parent_rows),
+                            add(parent_pos, vec_mat(pos, parent_rows)))
+    return world
+
+
+def sample_frames():
+    return range(0, LAST_FRAME + 1, SAMPLE_STEP)
+
+
+def sample_values(value_at) -> List[Tuple[int, Vec3]]:
+    """Position or scale samples: the first always, then each one that changed."""
+    samples, last_text = [], None
+    for frame in sample_frames():
+        v = value_at(frame)
+        if f4s(v) != last_text:
+            samples.append((frame * TICKS_PER_FRAME, v))
+            last_text = f4s(v)
+    return samples
+
+
+def sample_rotation(rotation_at) -> List[Tuple[int, Vec3, float]]:
+    """Rotation samples: each the rotation since the previous sample.
+
+    In rows, R_k = R_(k-1) . delta_k ("previous, then delta"; in GLM's column
+    form R_k = delta_k * R_(k-1)). The delta is written the way *TM_ROTAXIS /
+    *TM_ROTANGLE state a rotation: axis negated, angle in [0, pi].
+
+    A held rotation gives no sample, nor does an identity at frame 0. The
+    delta is taken from the rotation a reader accumulates out of the printed
+    samples, so 4-decimal rounding does not add up over the animation (a
+    turn that comes back ends where it started).
+    """
+    samples = []
+    accumulated = IDENTITY  # what a reader has after the samples written so far
+    previous = IDENTITY     # the true rotation at the previous sample
+    for frame in sample_frames():
+        r = rotation_at(frame)
+        if max(abs(r[i][j] - previous[i][j]) for i in range(3) for j in range(3)) < 1e-9:
+            continue  # unchanged: Max leaves the sample out
+        previous = r
+        axis, angle = rotation_to_max_axis_angle(mat_mul(transpose(accumulated), r))
+        if f4(angle) == "0.0000":
+            continue
+        axis = tuple(float(f4(x)) for x in axis)
+        angle = float(f4(angle))
+        samples.append((frame * TICKS_PER_FRAME, axis, angle))
+        accumulated = mat_mul(accumulated, rotation(axis, -math.degrees(angle)))
+    return samples
+
+
+def export_rig(nodes: Sequence[RigNode]) -> List[Union[GeomObject, HelperObject]]:
+    """Max's export of a rig: world matrices at frame 0 and the sampled tracks."""
+    world = rig_world(nodes, 0)
+    objects = []
+    for node in nodes:
+        animation = None
+        if node.animated:
+            animation = Animation(
+                pos=sample_values(node.position) if "pos" in node.animated else [],
+                rot=sample_rotation(node.rotation) if "rot" in node.animated else [],
+                scale=sample_values(node.scale) if "scale" in node.animated else [])
+        rot, _, pos = world[node.name]
+        common = dict(rotation=rot, position=pos, parent=node.parent,
+                      scale=node.scale(0), animation=animation)
+        if node.mesh is None:
+            objects.append(HelperObject(node.name, box_size=node.dummy_size, **common))
+        else:
+            objects.append(GeomObject(node.name, node.mesh, material_ref=node.material_ref, **common))
+    return objects
+
+
+# ---------------------------------------------------------------------------
 # The models
 # ---------------------------------------------------------------------------
 
@@ -982,6 +1239,77 @@ def make_textured():
               ExportOptions(mapping=True, vertex_colors=True, normals=True))
 
 
+def make_robot_arm():
+    """An animated robot arm: a hierarchy of 9 nodes, one of them a Dummy.
+
+    Base > Turntable (Dummy) > Shoulder > UpperArm > ForeArm > Hand > Finger_L,
+    Finger_R, and a warning Lamp on the turntable. Max's axes: Z up, the arm
+    reaches towards its own -Y (its front) and its joints bend about their
+    local X. It picks something up on one side and puts it down on the other:
+
+      frames  0-20  the turntable swings from +30 to -60 deg, the arm reaches
+                    out, the fingers open; the lamp pulses while it turns
+      frames 20-60  the turntable holds; the arm goes down (to 30), the hand
+                    turns 90 deg about its own axis (to 35), holds; the
+                    fingers close on the object (40-50)
+      frames 60-85  the arm lifts and the turntable swings to +90 deg, the
+                    lamp pulses again (to 90)
+      frames 85-100 the fingers let go (85-95), everything else holds
+    """
+    paint, steel, dark, lamp = range(4)
+    materials = [
+        default_material("Arm_Paint", (0.9490, 0.6510, 0.0980), shine=0.3, shine_strength=0.5),
+        default_material("Arm_Steel", (0.5490, 0.5686, 0.6000), shine=0.4, shine_strength=0.7),
+        default_material("Arm_Dark", (0.1804, 0.1882, 0.2078)),
+        default_material("Arm_Lamp", (1.0000, 0.1569, 0.0784), self_illum=0.9),
+    ]
+
+    def about(axis, degrees_at):
+        return lambda frame: rotation(axis, degrees_at(frame))
+
+    def wrist(frame):
+        """Roll about the hand's own Z axis, then pitch about the forearm's X."""
+        pitch, roll = hand_keys(frame)
+        return mat_mul(rotation((0, 0, 1), roll), rotation((1, 0, 0), pitch))
+
+    # Right-handed degrees; +X pitch tilts a part's +Z towards -Y (forward).
+    yaw_keys = keyed([(0, 30.0), (20, -60.0), (60, -60.0), (85, 90.0)])
+    shoulder_keys = keyed([(0, 20.0), (30, 60.0), (50, 60.0), (70, 15.0), (85, 45.0)])
+    elbow_keys = keyed([(0, 45.0), (20, 60.0), (50, 60.0), (70, 75.0), (90, 50.0)])
+    hand_keys = keyed([(0, (0.0, 0.0)), (20, (0.0, 0.0)), (35, (30.0, 90.0)),
+                       (50, (30.0, 90.0)), (70, (20.0, 0.0)), (85, (35.0, 0.0))])
+    finger_keys = keyed([(0, 4.0), (15, 11.0), (40, 11.0), (50, 6.5), (85, 6.5), (95, 11.0)])
+
+    def lamp_scale(frame):
+        """A squashed sphere (a dome) that swells twice a second while the
+        turntable turns: wider and flatter at the top of a pulse."""
+        pulsing = 0 <= frame <= 20 or 60 <= frame <= 90
+        m = 1.0 + 0.3 * math.sin(math.pi * frame / 10.0) ** 2 if pulsing else 1.0
+        return (m, m, 0.6 / m)
+
+    nodes = [
+        RigNode("Base", None, constant((0.0, 0.0, 0.0)),
+                mesh=cylinder(40, 12, 24), material_ref=dark),
+        RigNode("Turntable", "Base", constant((0.0, 0.0, 12.0)), about((0, 0, 1), yaw_keys),
+                animated=("rot",), dummy_size=20.0),
+        RigNode("Shoulder", "Turntable", constant((0.0, 0.0, 0.0)),
+                mesh=max_box(34, 30, 22), material_ref=paint),
+        RigNode("Lamp", "Turntable", constant((-12.0, 9.0, 22.0)), scale=lamp_scale,
+                animated=("scale",), mesh=sphere(5, 12), material_ref=lamp),
+        RigNode("UpperArm", "Shoulder", constant((0.0, 0.0, 22.0)), about((1, 0, 0), shoulder_keys),
+                animated=("rot",), mesh=max_box(12, 12, 66, bottom=-6.0), material_ref=paint),
+        RigNode("ForeArm", "UpperArm", constant((0.0, 0.0, 60.0)), about((1, 0, 0), elbow_keys),
+                animated=("rot",), mesh=max_box(10, 10, 55, bottom=-5.0), material_ref=paint),
+        RigNode("Hand", "ForeArm", constant((0.0, 0.0, 50.0)), wrist,
+                animated=("rot",), mesh=max_box(26, 10, 8), material_ref=steel),
+        RigNode("Finger_L", "Hand", lambda frame: (finger_keys(frame), 0.0, 8.0),
+                animated=("pos",), mesh=max_box(3, 8, 16), material_ref=dark),
+        RigNode("Finger_R", "Hand", lambda frame: (-finger_keys(frame), 0.0, 8.0),
+                animated=("pos",), mesh=max_box(3, 8, 16), material_ref=dark),
+    ]
+    write_ase("asa00_robot_arm.ASE", materials, export_rig(nodes), ExportOptions())
+
+
 def main():
     global OUT_DIR
     parser = argparse.ArgumentParser(description="Write the lesson models.")
@@ -993,6 +1321,7 @@ def main():
     make_torus()
     make_robot()
     make_textured()
+    make_robot_arm()
 
 
 if __name__ == "__main__":

@@ -90,6 +90,15 @@ add_snapshot(asa13_texture multi_cameras ${CORPUS}/BG_DX/data/model/MultiCameras
 add_snapshot(asa13_texture palmtree ${CORPUS}/WGA2OutdoorsEditor/Data/Source/Terrain/Objects/palmtree.ASE)
 add_snapshot(asa13_texture hanged_man ${CORPUS}/tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase)
 
+# add_printed(STEP NAME ARGS...): what STEP prints with ARGS (a --print-... option)
+# equals tests/golden/STEP/NAME.txt. The test is called STEP.NAME.
+function(add_printed step name)
+  add_test(NAME ${step}.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh stdout $<TARGET_FILE:${step}>
+                   ${GOLDEN_DIR}/${step}/${name}.txt ${OUT_DIR}/${step} ${ARGN})
+  set_tests_properties(${step}.${name} PROPERTIES LABELS "snapshot")
+endfunction()
+
 # add_same_picture(STEP EARLIER GOLDEN_NAME [ARGS...]): a lesson that changes how the
 # code is built but not what it shows must render EARLIER's golden. Test STEP.same_as_EARLIER[.NAME].
 function(add_same_picture step earlier name)
@@ -100,8 +109,9 @@ function(add_same_picture step earlier name)
   add_test(NAME ${test_name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh image $<TARGET_FILE:${step}>
                    ${GOLDEN_DIR}/${earlier}/${name}.png ${OUT_DIR}/${test_name} ${ARGN})
+  # Never rewrite the earlier step's golden from here, even with ASE_UPDATE_GOLDENS=1.
   set_tests_properties(${test_name} PROPERTIES
-    ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>" LABELS "snapshot")
+    ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_UPDATE_GOLDENS=0" LABELS "snapshot")
 endfunction()
 
 # Lesson 1.6 moves the code behind an interface; the picture must not change.
@@ -112,6 +122,12 @@ add_snapshot(asa21_tm turret ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 # Lesson 3.2 moves the vertices to local space and draws them with the world matrix.
 add_same_picture(asa22_tm_local asa21_tm default)
 add_same_picture(asa22_tm_local asa21_tm turret ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
+add_printed(asa21_tm print_tm_torus --print-tm ${CMAKE_SOURCE_DIR}/models/asa00_torus.ASE)
+add_printed(asa22_tm_local print_tm_camera_child --print-tm ${CORPUS}/assimp/test/models/ASE/CameraRollAnimWithChildObject.ase)
+# Lesson 3.3: the scene's timing, with Max's defaults when a file has no *SCENE.
+add_same_picture(asa23_scene asa22_tm_local default)
+add_printed(asa23_scene scene_sample --print-scene --frame 12.5 ${CORPUS}/DXProject/DXProject/data/ASE/Sample.ASE)
+add_printed(asa23_scene scene_defaults --print-scene --time 1 ${CMAKE_CURRENT_SOURCE_DIR}/malformed/no_scene.ASE)
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 add_test(NAME harness.determinism

@@ -22,7 +22,7 @@ printf '%-44s %8s s   (target < 180 s)\n' "full build from scratch (2 jobs)" "$b
 
 cmake --preset default > /dev/null && cmake --build --preset default > /dev/null
 start=$(now)
-ctest --preset default > /dev/null || echo "(the test suite has failures; its time is still below)"
+ctest --preset default > /dev/null 2>&1 || echo "(the test suite has failures; its time is still below)"
 printf '%-44s %8s s   (target < 60 s)\n' "whole test suite (ctest -j2)" "$(seconds "$start" "$(now)")"
 
 for dir in steps/*/; do

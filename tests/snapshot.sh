@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # tests/snapshot.sh - one snapshot test: run a step, compare its output with a golden.
 #
-#   snapshot.sh text|image STEP_EXE GOLDEN OUT_DIR [STEP ARGUMENTS...]
+#   snapshot.sh text|stdout|image STEP_EXE GOLDEN OUT_DIR [STEP ARGUMENTS...]
 #
-# text:  the step writes its output with --out; it must equal GOLDEN byte for byte.
+# text:   the step writes its output with --out; it must equal GOLDEN byte for byte.
+# stdout: what the step prints (a --print-... option) must equal GOLDEN byte for byte.
 # image: the step renders headless at 480x360; compared by image_compare (beside
 #        this script's build output, $IMAGE_COMPARE) under CONVENTIONS.md's tolerance.
 # On failure: actual, expected and diff land in OUT_DIR, and their paths are printed.
@@ -18,6 +19,8 @@ rm -f "$actual"
 
 if [ "$kind" = text ]; then
   "$exe" "$@" --out "$actual" || { echo "FAIL: $exe exited with $?"; exit 1; }
+elif [ "$kind" = stdout ]; then
+  "$exe" "$@" > "$actual" || { echo "FAIL: $exe exited with $?"; exit 1; }
 else
   "$exe" "$@" --headless --size 480x360 --screenshot "$actual" || { echo "FAIL: $exe exited with $?"; exit 1; }
 fi
@@ -35,7 +38,7 @@ if [ ! -f "$golden" ]; then
   exit 1
 fi
 
-if [ "$kind" = text ]; then
+if [ "$kind" != image ]; then
   if cmp -s "$actual" "$golden"; then
     echo "PASS: output equals $golden"
     exit 0

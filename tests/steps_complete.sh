@@ -12,7 +12,7 @@ for dir in "$src"/steps/*/; do
   [ -x "$bin/$step" ] || problems+=("no executable $bin/$step (add_step($step) in CMakeLists.txt?)")
   [ -f "$dir/README.md" ] || problems+=("no steps/$step/README.md")
   [ -f "$src/docs/$step.md" ] || problems+=("no docs/$step.md")
-  ls "$src/tests/golden/$step/"*.png "$src/tests/golden/$step/"*.txt > /dev/null 2>&1 || problems+=("no golden in tests/golden/$step/")
+  [ -n "$(find "$src/tests/golden/$step" -maxdepth 1 \( -name "*.png" -o -name "*.txt" \) 2>/dev/null)" ] || problems+=("no golden in tests/golden/$step/")
   grep -q "add_step($step" "$src/CMakeLists.txt" || problems+=("not listed in CMakeLists.txt")
   if [ ${#problems[@]} -eq 0 ]; then
     echo "  complete  $step"

@@ -119,11 +119,12 @@ int main(int argc, char** argv) {
         while (reader.ReadLine(line)) {
             for (const Keyword& keyword : kKeywords) {
                 if (!ase::KeyIs(line, keyword.key)) continue;
+                std::string values = ReadValues(reader, line, keyword.values);  // first: it may fail
                 char number[16];
                 std::snprintf(number, sizeof number, "%5d  ", reader.Line());
                 std::string key = keyword.key;
                 key.resize(std::max<size_t>(key.size(), 22), ' ');
-                out << number << key << ' ' << ReadValues(reader, line, keyword.values) << '\n';
+                out << number << key << ' ' << values << '\n';
                 break;
             }
         }
