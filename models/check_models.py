@@ -137,22 +137,28 @@ def read_indexed(block, key, count):
 
 
 def check_node_tm(report, obj, name):
+    """Rows: a rotation scaled along the node's own axes by *TM_SCALE (1 1 1
+    for every node but the robot arm's lamp), never mirrored, no scale axis."""
     tm = obj.find("*NODE_TM")
     rows = [tm.find("*TM_ROW%d" % i).numbers() for i in range(4)]
+    tm_scale = tm.find("*TM_SCALE").numbers()
+    report.require(abs(tm.find("*TM_SCALEAXISANG").numbers()[0]) < 1e-6, tm.line,
+                   '"%s": a scale axis is not expected here' % name)
+    unit = [[x / tm_scale[i] for x in rows[i]] for i in range(3)]
     for i in range(3):
         for j in range(3):
             expected = 1.0 if i == j else 0.0
-            report.require(abs(dot(rows[i], rows[j]) - expected) < 2e-3, tm.line,
-                           '"%s": *TM_ROW0..2 are not orthonormal (scaled nodes are not expected here)' % name)
+            report.require(abs(dot(unit[i], unit[j]) - expected) < 2e-3, tm.line,
+                           '"%s": *TM_ROW0..2 divided by *TM_SCALE are not orthonormal' % name)
     report.require(dot(cross(rows[0], rows[1]), rows[2]) > 0, tm.line,
                    '"%s": NODE_TM is mirrored' % name)
     report.require(max(abs(x - y) for x, y in zip(tm.find("*TM_POS").numbers(), rows[3])) < 1e-3,
                    tm.line, '"%s": *TM_POS differs from *TM_ROW3' % name)
     decomposed = rotation_rows(tm.find("*TM_ROTAXIS").numbers(), tm.find("*TM_ROTANGLE").numbers()[0])
-    worst = max(abs(decomposed[i][j] - rows[i][j]) for i in range(3) for j in range(3))
+    worst = max(abs(decomposed[i][j] - unit[i][j]) for i in range(3) for j in range(3))
     report.require(worst < 2e-3, tm.line,
                    '"%s": *TM_ROTAXIS/*TM_ROTANGLE do not give *TM_ROW0..2 (off by %.4f)' % (name, worst))
-    return rows
+    return rows, tm_scale
 
 
 def check_orientation(report, mesh_line, name, vertices, faces):
@@ -204,7 +210,7 @@ def check_orientation(report, mesh_line, name, vertices, faces):
 
 def check_object(report, obj, material_count):
     name = obj.find("*NODE_NAME").args.strip('"')
-    rows = check_node_tm(report, obj, name)
+    rows, tm_scale = check_node_tm(report, obj, name)
     mesh = obj.find("*MESH")
     nv = int(mesh.find("*MESH_NUMVERTEX").args)
     nf = int(mesh.find("*MESH_NUMFACES").args)
@@ -268,8 +274,10 @@ def check_object(report, obj, material_count):
             n = fn.numbers()[1:]
             va, vb, vc = (vertices[j] for j in face)
             geometric = cross(sub(vb, va), sub(vc, va))
-            # Max writes object space: turn the normal by the NODE_TM to compare.
-            if dot(rows_times(n, rows[:3]), geometric) > 0.99 * length(geometric):
+            # Max writes object space: turn the normal by the NODE_TM to compare
+            # (by its inverse transpose: n_i / s_i^2 through the scaled rows).
+            turned = rows_times([n[k] / tm_scale[k] ** 2 for k in range(3)], rows[:3])
+            if dot(turned, geometric) > 0.99 * length(geometric) * length(turned):
                 world_match += 1
             for k in range(3):
                 vn = corners[3 * i + k] if 3 * i + k < len(corners) else None
@@ -336,6 +344,278 @@ def check_texture_orientation(report, summary, bitmap_path):
     return bitmap.errors
 
 
+# --- animation: the two oracles of ../shared/CONVENTIONS.md section 3 -------
+#
+# Matrices here are 4x4 in GLM's column-vector form (a list of 4 rows, m[r][c]):
+# *TM_ROWi fills column i. The exporter's rules, as CONVENTIONS.md states
+# them and as they were checked on the corpus:
+#   local(t) = T(pos(t)) * R(t) * S(t),  world(t) = parentWorld(t) * local(t)
+#   R_k = delta_k * R_(k-1), delta_k = angleAxis(-angle_k, axis_k), R_(-1) = identity
+# A track that is missing takes that component from the static local matrix
+# inverse(parent NODE_TM) * NODE_TM; a sample that is missing means the value
+# was held since the previous one.
+
+def identity4():
+    return [[float(r == c) for c in range(4)] for r in range(4)]
+
+
+def mul4(a, b):
+    return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
+
+
+def inverse_affine(m):
+    """Inverse of a matrix whose last row is 0 0 0 1 (cofactors of the 3x3 part)."""
+    a = [row[:3] for row in m[:3]]
+    det = dot(a[0], cross(a[1], a[2]))
+    cols = [cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1])]  # columns of the inverse, times det
+    out = identity4()
+    for r in range(3):
+        for c in range(3):
+            out[r][c] = cols[c][r] / det
+    for r in range(3):
+        out[r][3] = -sum(out[r][k] * m[k][3] for k in range(3))
+    return out
+
+
+def translation4(p):
+    m = identity4()
+    for r in range(3):
+        m[r][3] = p[r]
+    return m
+
+
+def angle_axis4(angle, axis):
+    """glm::angleAxis(angle, axis) as a matrix: right-handed, axis normalised."""
+    m = identity4()
+    if length(axis) < 1e-9:
+        return m
+    x, y, z = (v / length(axis) for v in axis)
+    c, s = math.cos(angle), math.sin(angle)
+    t = 1.0 - c
+    m[0][:3] = [c + x * x * t, x * y * t - z * s, x * z * t + y * s]
+    m[1][:3] = [y * x * t + z * s, c + y * y * t, y * z * t - x * s]
+    m[2][:3] = [z * x * t - y * s, z * y * t + x * s, c + z * z * t]
+    return m
+
+
+def transform4(m, p):
+    return [sum(m[r][k] * p[k] for k in range(3)) + m[r][3] for r in range(3)]
+
+
+def node_tm4(node):
+    rows = [node.find("*NODE_TM").find("*TM_ROW%d" % i).numbers() for i in range(4)]
+    m = identity4()
+    for c in range(4):
+        for r in range(3):
+            m[r][c] = rows[c][r]
+    return m
+
+
+def split_static(local):
+    """Translation, rotation and scale of a static local matrix (no scale axis).
+
+    The scale is the length of each column; a mirror (negative determinant)
+    goes into the x scale, as the exporter never writes the mirror sign."""
+    a = [row[:3] for row in local[:3]]
+    columns = [[a[r][c] for r in range(3)] for c in range(3)]
+    scales = [length(col) for col in columns]
+    if dot(a[0], cross(a[1], a[2])) < 0:
+        scales[0] = -scales[0]
+    rotation = identity4()
+    for r in range(3):
+        for c in range(3):
+            rotation[r][c] = columns[c][r] / scales[c]
+    return [local[r][3] for r in range(3)], rotation, scales
+
+
+def track_samples(animation, track, sample):
+    block = animation.find(track) if animation is not None else None
+    return None if block is None else [(e.line, e.numbers()) for e in block.all(sample)]
+
+
+def evaluate_local(node, static_local, tick, angle_sign=-1.0):
+    """The local matrix at `tick` from the node's tracks (the last sample at or
+    before tick; nothing is interpolated). angle_sign -1 is Max's convention;
+    +1 is the classic mistake, for showing that the oracles catch it."""
+    position, rotation, scales = split_static(static_local)
+    animation = node.find("*TM_ANIMATION")
+    pos = track_samples(animation, "*CONTROL_POS_TRACK", "*CONTROL_POS_SAMPLE")
+    if pos:
+        before = [v for _, v in pos if v[0] <= tick]
+        if before:
+            position = before[-1][1:4]
+    rot = track_samples(animation, "*CONTROL_ROT_TRACK", "*CONTROL_ROT_SAMPLE")
+    if rot is not None:
+        rotation = identity4()
+        for _, v in rot:
+            if v[0] > tick:
+                break
+            rotation = mul4(angle_axis4(angle_sign * v[4], v[1:4]), rotation)
+    scl = track_samples(animation, "*CONTROL_SCALE_TRACK", "*CONTROL_SCALE_SAMPLE")
+    if scl:
+        before = [v for _, v in scl if v[0] <= tick]
+        if before:
+            mirror = -1.0 if scales[0] < 0 else 1.0
+            scales = [mirror * before[-1][1], before[-1][2], before[-1][3]]
+    scale = identity4()
+    for i in range(3):
+        scale[i][i] = scales[i]
+    return mul4(mul4(translation4(position), rotation), scale)
+
+
+def gaps(ticks, first, last, step):
+    """Frame ranges in which a track holds its value (no sample for longer than a step)."""
+    held = []
+    if ticks and ticks[0] > first:
+        held.append((first, ticks[0] - step))
+    for a, b in zip(ticks, ticks[1:]):
+        if b - a > step:
+            held.append((a, b - step))
+    if ticks and ticks[-1] < last:
+        held.append((ticks[-1], last))
+    return held
+
+
+def check_samples(report, name, animation, scene):
+    """The samples are laid out as the exporter writes them."""
+    tpf, first, last = scene
+    described = []
+    for track, sample, fields in (("*CONTROL_POS_TRACK", "*CONTROL_POS_SAMPLE", 4),
+                                  ("*CONTROL_ROT_TRACK", "*CONTROL_ROT_SAMPLE", 5),
+                                  ("*CONTROL_SCALE_TRACK", "*CONTROL_SCALE_SAMPLE", 8)):
+        samples = track_samples(animation, track, sample)
+        if samples is None:
+            continue
+        kind = sample.split("_")[1].lower()
+        if not report.require(samples, animation.line, '"%s": empty %s' % (name, track)):
+            continue
+        ticks = []
+        for line, v in samples:
+            report.require(len(v) == fields, line, '"%s": %s has %d numbers, expected %d'
+                           % (name, sample, len(v), fields))
+            tick = int(v[0])
+            report.require(tick % tpf == 0 and first * tpf <= tick <= last * tpf, line,
+                           '"%s": tick %d is not a frame of the scene' % (name, tick))
+            report.require(not ticks or tick > ticks[-1], line, '"%s": ticks do not increase' % name)
+            ticks.append(tick)
+            if kind == "rot":
+                report.require(abs(length(v[1:4]) - 1.0) < 1e-3 and 0.0 < v[4] <= math.pi + 1e-4, line,
+                               '"%s": a rotation sample needs a unit axis and an angle in (0, pi]' % name)
+        if kind != "rot":
+            # The exporter leaves out a sample equal to the previous one.
+            for (_, a), (line, b) in zip(samples, samples[1:]):
+                report.require(a[1:] != b[1:], line, '"%s": sample repeats the previous one' % name)
+        steps = [b - a for a, b in zip(ticks, ticks[1:])]
+        step = min(steps) if steps else tpf
+        held = gaps(ticks, first * tpf, last * tpf, step)
+        text = "%s %d" % (kind, len(samples))
+        if ticks[0] > first * tpf:
+            text += " (none at tick %d)" % (first * tpf)
+        if held:
+            text += ", holds %s" % ", ".join("%g-%g" % (a / tpf, b / tpf) for a, b in held)
+        described.append(text)
+    return described
+
+
+def check_animation(report, root, size):
+    """Hierarchy, sample layout and the frame-0 oracles for files with *TM_ANIMATION."""
+    nodes = [n for n in root.children if n.key in ("*GEOMOBJECT", "*HELPEROBJECT")]
+    if not any(n.find("*TM_ANIMATION") for n in nodes) and not any(n.find("*NODE_PARENT") for n in nodes):
+        return
+    scene = root.find("*SCENE")
+    tpf = int(scene.find("*SCENE_TICKSPERFRAME").args)
+    first = int(scene.find("*SCENE_FIRSTFRAME").args)
+    last = int(scene.find("*SCENE_LASTFRAME").args)
+    tick = first * tpf
+
+    seen, parents, static_locals = {}, {}, {}
+    for n in nodes:
+        name = n.find("*NODE_NAME").args.strip('"')
+        parent = n.find("*NODE_PARENT")
+        parent_name = parent.args.strip('"') if parent is not None else None
+        # Parents come first; a name that repeats means the nearest earlier node.
+        if parent_name is not None:
+            report.require(parent_name in seen, parent.line,
+                           '"%s": parent "%s" is not an earlier node' % (name, parent_name))
+        parent_node = seen.get(parent_name)
+        parents[id(n)] = parent_node
+        parent_tm = node_tm4(parent_node) if parent_node is not None else identity4()
+        static_locals[id(n)] = mul4(inverse_affine(parent_tm), node_tm4(n))
+        seen[name] = n
+        if n.key == "*HELPEROBJECT":
+            report.require(n.find("*HELPER_CLASS") is not None, n.line, '"%s": no *HELPER_CLASS' % name)
+            low, high = n.find("*BOUNDINGBOX_MIN"), n.find("*BOUNDINGBOX_MAX")
+            if report.require(low is not None and high is not None, n.line, '"%s": no *BOUNDINGBOX_MIN/MAX' % name):
+                position = node_tm4(n)
+                report.require(all(low.numbers()[k] <= position[k][3] <= high.numbers()[k] for k in range(3)),
+                               low.line, '"%s": the bounding box does not hold the node' % name)
+
+    def oracles(angle_sign):
+        """Worst local-matrix and vertex differences at the first frame."""
+        worlds, worst_local, worst_vertex, per_node = {}, 0.0, 0.0, {}
+        for n in nodes:
+            local = evaluate_local(n, static_locals[id(n)], tick, angle_sign)
+            parent = parents[id(n)]
+            world = mul4(worlds[id(parent)], local) if parent is not None else local
+            worlds[id(n)] = world
+            if n.find("*TM_ANIMATION") is None:
+                continue
+            # 1. Track oracle: the tracks give the static local matrix.
+            static = static_locals[id(n)]
+            d_local = max(abs(local[r][c] - static[r][c]) / (1.0 if c < 3 else max(1.0, size))
+                          for r in range(3) for c in range(4))
+            # 2. Vertex oracle: the world matrix from the tracks puts the
+            #    local-space vertices back where the file has them.
+            d_vertex = 0.0
+            mesh = n.find("*MESH")
+            if mesh is not None:
+                to_local = inverse_affine(node_tm4(n))
+                for v in mesh.find("*MESH_VERTEX_LIST").all("*MESH_VERTEX"):
+                    p = v.numbers()[1:4]
+                    q = transform4(world, transform4(to_local, p))
+                    d_vertex = max(d_vertex, max(abs(q[k] - p[k]) for k in range(3)))
+            else:  # a helper: compare its pivot
+                tm = node_tm4(n)
+                d_vertex = max(abs(world[k][3] - tm[k][3]) for k in range(3))
+            per_node[n.find("*NODE_NAME").args.strip('"')] = (d_local, d_vertex)
+            worst_local, worst_vertex = max(worst_local, d_local), max(worst_vertex, d_vertex)
+        return worst_local, worst_vertex, per_node
+
+    local_tolerance, vertex_tolerance = 1e-3, 1e-3 * size
+    worst_local, worst_vertex, per_node = oracles(-1.0)
+    for n in nodes:
+        name = n.find("*NODE_NAME").args.strip('"')
+        animation = n.find("*TM_ANIMATION")
+        parent = parents[id(n)]
+        text = "  %-12s %-6s parent %-10s" % (name, "helper" if n.key == "*HELPEROBJECT" else "mesh",
+                                             parent.find("*NODE_NAME").args.strip('"') if parent else "-")
+        if animation is not None:
+            report.require(animation.find("*NODE_NAME").args.strip('"') == name, animation.line,
+                           '"%s": *TM_ANIMATION names another node' % name)
+            d_local, d_vertex = per_node[name]
+            report.require(d_local < local_tolerance, animation.line,
+                           '"%s": track oracle: the tracks at frame %d give another local matrix (off by %.4f)'
+                           % (name, first, d_local))
+            report.require(d_vertex < vertex_tolerance, animation.line,
+                           '"%s": vertex oracle: the tracks at frame %d move the vertices by %.4f'
+                           % (name, first, d_vertex))
+            text += "  " + "; ".join(check_samples(report, name, animation, (tpf, first, last)))
+        else:
+            text += "  no tracks"
+        print(text)
+    flipped_local, flipped_vertex, _ = oracles(+1.0)
+    has_rot = any(track_samples(n.find("*TM_ANIMATION"), "*CONTROL_ROT_TRACK", "*CONTROL_ROT_SAMPLE")
+                  for n in nodes)
+    print("  frame %d oracles: local matrices off by %.5f (tolerance %g), vertices by %.4f (tolerance %.3f);"
+          " with the rotation angles' sign flipped: %.4f and %.2f"
+          % (first, worst_local, local_tolerance, worst_vertex, vertex_tolerance, flipped_local, flipped_vertex))
+    if has_rot:
+        # A model for the animation lessons must catch the classic sign mistake.
+        first_track = next(n.find("*TM_ANIMATION") for n in nodes if n.find("*TM_ANIMATION") is not None)
+        report.require(flipped_local > local_tolerance and flipped_vertex > vertex_tolerance, first_track.line,
+                       "the rotation samples at frame %d cannot tell Max's angle sign from the opposite one" % first)
+
+
 def check_file(path):
     report = Report(path)
     raw = open(path, "rb").read()
@@ -379,8 +659,16 @@ def check_file(path):
                 bitmap_errors = check_texture_orientation(report, s, bitmaps[0])
                 report.errors += bitmap_errors
         print(line)
-    print("  total: %d objects, %d vertices, %d faces, %d materials, %s"
-          % (len(root.all("*GEOMOBJECT")), totals[0], totals[1], len(materials),
+    for helper in root.all("*HELPEROBJECT"):
+        check_node_tm(report, helper, helper.find("*NODE_NAME").args.strip('"'))
+    corners = [v.numbers()[1:4] for obj in root.all("*GEOMOBJECT")
+               for v in obj.find("*MESH").find("*MESH_VERTEX_LIST").all("*MESH_VERTEX")]
+    size = length([max(c[k] for c in corners) - min(c[k] for c in corners) for k in range(3)])
+    check_animation(report, root, size)
+    helpers = len(root.all("*HELPEROBJECT"))
+    print("  total: %d objects%s, %d vertices, %d faces, %d materials, %s"
+          % (len(root.all("*GEOMOBJECT")), " and %d helpers" % helpers if helpers else "",
+             totals[0], totals[1], len(materials),
              "OK" if report.errors == 0 else "%d errors" % report.errors))
     return report.errors
 

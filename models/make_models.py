@@ -1274,7 +1274,7 @@ def make_robot_arm():
 
     # Right-handed degrees; +X pitch tilts a part's +Z towards -Y (forward).
     yaw_keys = keyed([(0, 30.0), (20, -60.0), (60, -60.0), (85, 90.0)])
-    shoulder_keys = keyed([(0, 20.0), (30, 60.0), (50, 60.0), (70, 15.0), (85, 45.0)])
+    shoulder_keys = keyed([(0, 20.0), (30, 60.0), (50, 60.0), (70, 15.0), (85, 55.0)])
     elbow_keys = keyed([(0, 45.0), (20, 60.0), (50, 60.0), (70, 75.0), (90, 50.0)])
     hand_keys = keyed([(0, (0.0, 0.0)), (20, (0.0, 0.0)), (35, (30.0, 90.0)),
                        (50, (30.0, 90.0)), (70, (20.0, 0.0)), (85, (35.0, 0.0))])
@@ -1294,7 +1294,7 @@ def make_robot_arm():
                 animated=("rot",), dummy_size=20.0),
         RigNode("Shoulder", "Turntable", constant((0.0, 0.0, 0.0)),
                 mesh=max_box(34, 30, 22), material_ref=paint),
-        RigNode("Lamp", "Turntable", constant((-12.0, 9.0, 22.0)), scale=lamp_scale,
+        RigNode("Lamp", "Turntable", constant((-13.0, 9.0, 22.0)), scale=lamp_scale,
                 animated=("scale",), mesh=sphere(5, 12), material_ref=lamp),
         RigNode("UpperArm", "Shoulder", constant((0.0, 0.0, 22.0)), about((1, 0, 0), shoulder_keys),
                 animated=("rot",), mesh=max_box(12, 12, 66, bottom=-6.0), material_ref=paint),

@@ -74,8 +74,10 @@ foreach(step IN LISTS ASE_STEPS)
     target_link_libraries(unit_geometry_${step} PRIVATE ase_common_viewer GTest::gtest_main)
     gtest_discover_tests(unit_geometry_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
   endif()
-  if(number GREATER_EQUAL 13)
-    # Lesson 2.3 on: every real export of the corpus loads and renders.
+  list(GET ASE_STEPS -1 newest)
+  if(number EQUAL 13 OR step STREQUAL newest)
+    # Every real export of the corpus loads and renders: in the lesson that reads
+    # textures (2.3), and in the newest step, which carries every lesson before it.
     add_test(NAME corpus.${step}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus.sh $<TARGET_FILE:${step}> ${ASE_CORPUS_DIR}
                      ${OUT_DIR}/corpus/${step})
@@ -128,6 +130,10 @@ add_printed(asa22_tm_local print_tm_camera_child --print-tm ${CORPUS}/assimp/tes
 add_same_picture(asa23_scene asa22_tm_local default)
 add_printed(asa23_scene scene_sample --print-scene --frame 12.5 ${CORPUS}/DXProject/DXProject/data/ASE/Sample.ASE)
 add_printed(asa23_scene scene_defaults --print-scene --time 1 ${CMAKE_CURRENT_SOURCE_DIR}/malformed/no_scene.ASE)
+# Lesson 3.4 reads the tracks; nothing moves yet. A camera's second track is its target's.
+add_same_picture(asa24_track asa23_scene default)
+add_printed(asa24_track tracks_camera_child --print-tracks ${CORPUS}/assimp/test/models/ASE/CameraRollAnimWithChildObject.ase)
+add_printed(asa24_track tracks_turret --print-tracks ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 add_test(NAME harness.determinism
