@@ -17,12 +17,24 @@ For each *GEOMOBJECT it checks
   * the texture mapping: no mirrored triangle in UV space, a bitmap that exists
     next to the file; for asa00_orientation.bmp also that the image stands
     upright on the side faces and that UV (0, 1) is its red top-left corner.
+For files with a hierarchy or *TM_ANIMATION (the robot arm) it also checks
+  * the hierarchy: each *NODE_PARENT names an earlier node (parents first),
+    a *HELPEROBJECT has its *HELPER_CLASS and a bounding box around its pivot;
+  * the samples: ticks on frames of the scene and increasing, unit rotation
+    axes with angles in (0, pi], no position or scale sample that repeats the
+    previous one (the exporter leaves those out); it lists where tracks hold;
+  * the two oracles of ../shared/CONVENTIONS.md section 3 at the first frame:
+    the local matrix from the tracks equals inverse(parent NODE_TM) * NODE_TM,
+    and the world matrix from the tracks puts the local-space vertices back on
+    the file's *MESH_VERTEX; and that the file would catch the opposite sign
+    of the rotation angles (the oracles must fail with it).
 It prints what it found (counts, how many texture vertices serve more than one
-position vertex) and exits with status 1 if a check failed.
+position vertex, the tracks) and exits with status 1 if a check failed.
 
-It is strict on purpose, for the project's own models: solids, nodes neither
-scaled nor mirrored. Real exports break some of these rules (a scaled node, a
-room modelled to be seen from inside) without being wrong.
+It is strict on purpose, for the project's own models: solids, nodes not
+mirrored and scaled only where *TM_SCALE says so. Real exports break some of
+these rules (a mirrored node, a room modelled to be seen from inside, a
+rotation sample with an angle above pi) without being wrong.
 
 Python 3 standard library only. The parser is a sketch for checking, not the
 lessons' parser: it trusts the file to be laid out like an export.

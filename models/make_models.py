@@ -16,6 +16,9 @@ exports in ../shared/corpus/. What Max does, and therefore what we do:
   * *MESH_FACENORMAL / *MESH_VERTEXNORMAL stay in object space.
   * *NODE_TM is written as rows: ROW0..2 are the images of the local X, Y, Z
     axes, ROW3 is the translation (world = x*ROW0 + y*ROW1 + z*ROW2 + ROW3).
+  * A linked node names its parent with *NODE_PARENT (parents are written
+    first); its *NODE_TM and *MESH_VERTEX are still world space at frame 0.
+    Animated nodes carry sampled tracks (see "Animated hierarchies" below).
   * Numbers have 4 decimals, blocks are indented with tabs, lines end in LF.
 
 Python 3 standard library only. The output is deterministic: running the
@@ -1248,13 +1251,18 @@ def make_robot_arm():
     local X. It picks something up on one side and puts it down on the other:
 
       frames  0-20  the turntable swings from +30 to -60 deg, the arm reaches
-                    out, the fingers open; the lamp pulses while it turns
+                    out, the fingers open (to 15); the lamp pulses
       frames 20-60  the turntable holds; the arm goes down (to 30), the hand
-                    turns 90 deg about its own axis (to 35), holds; the
-                    fingers close on the object (40-50)
-      frames 60-85  the arm lifts and the turntable swings to +90 deg, the
-                    lamp pulses again (to 90)
-      frames 85-100 the fingers let go (85-95), everything else holds
+                    turns 90 deg about its own axis (20-35), the fingers
+                    close on the object (40-50), the arm lifts (50-70)
+      frames 60-90  the turntable swings to +90 deg (60-85), the lamp pulses
+                    again, the arm lowers the object (70-85/90)
+      frames 85-100 the fingers let go (85-95), then everything holds
+
+    Frame 0 is the export frame: the turntable, the shoulder and the elbow
+    are turned there (tick-0 rotation samples), the hand is not (its first
+    sample is at frame 25). The lamp is a sphere squashed to a dome (scale
+    1 1 0.6 at frame 0, in its NODE_TM too) and swells when it pulses.
     """
     paint, steel, dark, lamp = range(4)
     materials = [

@@ -66,8 +66,9 @@ foreach(step IN LISTS ASE_STEPS)
 
   if(number GREATER_EQUAL 11)
     # Lesson 2.1 on: every GEOMOBJECT is found (the step's own parser).
-    add_executable(unit_geometry_${step} unit/geometry_count_test.cpp
-                   ${CMAKE_SOURCE_DIR}/steps/${step}/ase_model.cpp ${CMAKE_SOURCE_DIR}/steps/${step}/ase_reader.cpp)
+    file(GLOB lesson_sources ${CMAKE_SOURCE_DIR}/steps/${step}/*.cpp)
+    list(FILTER lesson_sources EXCLUDE REGEX "/main\\.cpp$")
+    add_executable(unit_geometry_${step} unit/geometry_count_test.cpp ${lesson_sources})
     target_include_directories(unit_geometry_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
     target_compile_definitions(unit_geometry_${step} PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
@@ -134,6 +135,27 @@ add_printed(asa23_scene scene_defaults --print-scene --time 1 ${CMAKE_CURRENT_SO
 add_same_picture(asa24_track asa23_scene default)
 add_printed(asa24_track tracks_camera_child --print-tracks ${CORPUS}/assimp/test/models/ASE/CameraRollAnimWithChildObject.ase)
 add_printed(asa24_track tracks_turret --print-tracks ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
+
+# Lessons 3.5 and 3.6: the animation, proven on real files (tests/oracle.sh) and seen at several frames.
+foreach(step IN ITEMS asa25_hierarchic asa26_interpolation)
+  if(NOT TARGET ${step})
+    continue()
+  endif()
+  add_test(NAME ${step}.oracles
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracle.sh $<TARGET_FILE:${step}> ${ASE_CORPUS_DIR}
+                   ${CMAKE_SOURCE_DIR}/models ${OUT_DIR}/${step}/oracles)
+  set_tests_properties(${step}.oracles PROPERTIES LABELS "oracle")
+  foreach(frame IN ITEMS 0 50 100)
+    add_snapshot(${step} arm_frame${frame} --frame ${frame})
+  endforeach()
+  foreach(frame IN ITEMS 0 680 1358)
+    add_snapshot(${step} motion_capture_frame${frame} --frame ${frame} ${CORPUS}/assimp/test/models/ASE/MotionCaptureROM.ase)
+  endforeach()
+  foreach(frame IN ITEMS 0 25 50)
+    add_snapshot(${step} turret_frame${frame} --frame ${frame} ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
+  endforeach()
+endforeach()
+add_printed(asa25_hierarchic print_world_arm_frame40 --print-world 40 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 add_test(NAME harness.determinism
