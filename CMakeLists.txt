@@ -65,5 +65,6 @@ add_step(asa22_tm_local)
 add_step(asa23_scene)
 add_step(asa24_track)
 add_step(asa25_hierarchic)
+add_step(asa26_interpolation)
 
 add_subdirectory(tests)

@@ -75,6 +75,14 @@ foreach(step IN LISTS ASE_STEPS)
     target_link_libraries(unit_geometry_${step} PRIVATE ase_common_viewer GTest::gtest_main)
     gtest_discover_tests(unit_geometry_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
   endif()
+  if(number GREATER_EQUAL 25)
+    # Lessons 3.5 and 3.6: the animation maths on hand-made nodes.
+    add_executable(unit_animation_${step} unit/animation_test.cpp ${lesson_sources})
+    target_include_directories(unit_animation_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
+    target_compile_definitions(unit_animation_${step} PRIVATE ASE_STEP_NUMBER=${number})
+    target_link_libraries(unit_animation_${step} PRIVATE ase_common_viewer GTest::gtest_main)
+    gtest_discover_tests(unit_animation_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+  endif()
   list(GET ASE_STEPS -1 newest)
   if(number EQUAL 13 OR step STREQUAL newest)
     # Every real export of the corpus loads and renders: in the lesson that reads
@@ -156,6 +164,16 @@ foreach(step IN ITEMS asa25_hierarchic asa26_interpolation)
   endforeach()
 endforeach()
 add_printed(asa25_hierarchic print_world_arm_frame40 --print-world 40 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
+# Lesson 3.6: poses between samples, at fractional times.
+foreach(seconds IN ITEMS 0.4 1.25 2.9)
+  add_snapshot(asa26_interpolation arm_time${seconds} --time ${seconds})
+endforeach()
+add_snapshot(asa26_interpolation motion_capture_time12.34 --time 12.34 ${CORPUS}/assimp/test/models/ASE/MotionCaptureROM.ase)
+add_printed(asa26_interpolation print_world_arm_frame12.5 --print-world 12.5 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
+# At a sample the two lessons agree; between samples only asa26 moves.
+add_test(NAME asa26_interpolation.differs_from_asa25_between_samples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interpolation.sh $<TARGET_FILE:asa25_hierarchic>
+                 $<TARGET_FILE:asa26_interpolation> ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 add_test(NAME harness.determinism

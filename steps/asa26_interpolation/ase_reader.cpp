@@ -1,0 +1,216 @@
+#include "ase_reader.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "common/error.h"
+
+namespace ase {
+namespace {
+
+// UTF-16 (from Unicode Max exports) to 8-bit text: ASCII stays as it is, anything
+// else becomes UTF-8, so keywords and numbers read the same as in an ASCII file.
+std::string FromUtf16(const std::string& bytes, bool bigEndian) {
+    std::string out;
+    out.reserve(bytes.size() / 2);
+    auto unit = [&](size_t i) {
+        unsigned char hi = bytes[i + (bigEndian ? 0 : 1)], lo = bytes[i + (bigEndian ? 1 : 0)];
+        return unsigned(hi) << 8 | lo;
+    };
+    for (size_t i = 2; i + 1 < bytes.size(); i += 2) {
+        unsigned code = unit(i);
+        if (code >= 0xD800 && code < 0xDC00 && i + 3 < bytes.size()) {  // surrogate pair
+            unsigned low = unit(i + 2);
+            if (low >= 0xDC00 && low < 0xE000) {
+                code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+                i += 2;
+            }
+        }
+        if (code < 0x80) {
+            out += char(code);
+        } else if (code < 0x800) {
+            out += char(0xC0 | code >> 6);
+            out += char(0x80 | (code & 0x3F));
+        } else if (code < 0x10000) {
+            out += char(0xE0 | code >> 12);
+            out += char(0x80 | (code >> 6 & 0x3F));
+            out += char(0x80 | (code & 0x3F));
+        } else {
+            out += char(0xF0 | code >> 18);
+            out += char(0x80 | (code >> 12 & 0x3F));
+            out += char(0x80 | (code >> 6 & 0x3F));
+            out += char(0x80 | (code & 0x3F));
+        }
+    }
+    return out;
+}
+
+bool StartsWithNoCase(std::string_view text, std::string_view prefix) {
+    if (text.size() < prefix.size()) return false;
+    for (size_t i = 0; i < prefix.size(); ++i)
+        if (std::toupper((unsigned char)text[i]) != std::toupper((unsigned char)prefix[i])) return false;
+    return true;
+}
+
+}  // namespace
+
+std::string_view Trim(std::string_view line) {
+    const char* blanks = " \t\r\n";
+    size_t first = line.find_first_not_of(blanks);
+    if (first == std::string_view::npos) return {};
+    size_t last = line.find_last_not_of(blanks);
+    return line.substr(first, last - first + 1);
+}
+
+LineReader::LineReader(std::string path) : path_(std::move(path)) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) Fail("is a directory, not an ASE file");
+    std::ifstream file(path_, std::ios::binary);
+    if (!file) Fail("cannot open file (" + std::string(std::strerror(errno)) + ")");
+    text_.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    if (file.bad()) Fail("cannot read file");
+
+    // Byte-order marks: UTF-8 is skipped, UTF-16 is converted.
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) next_ = 3;
+    else if (text_.compare(0, 2, "\xFF\xFE") == 0) text_ = FromUtf16(text_, false);
+    else if (text_.compare(0, 2, "\xFE\xFF") == 0) text_ = FromUtf16(text_, true);
+
+    if (Trim(std::string_view(text_).substr(next_)).empty()) Fail("file is empty");
+    if (text_.find('\0') != std::string::npos) Fail("not a text file (it holds NUL bytes)");
+
+    // The first line names the format; anything else is not an ASE export.
+    size_t start = next_;
+    std::string first;
+    ReadLine(first);
+    if (!StartsWithNoCase(first, "*3DSMAX_ASCIIEXPORT")) Fail("not an ASE file: the first line is not *3DSMAX_ASCIIEXPORT");
+    next_ = start;
+    line_ = 0;
+}
+
+bool LineReader::ReadLine(std::string& line) {
+    if (next_ >= text_.size()) {
+        if (!openBlocks_.empty())
+            Fail("the file ends inside the block opened at line " + std::to_string(openBlocks_.back()) +
+                 " (truncated?)");
+        return false;
+    }
+    size_t end = text_.find('\n', next_);
+    if (end == std::string::npos) end = text_.size();
+    line.assign(Trim(std::string_view(text_).substr(next_, end - next_)));
+    next_ = end + 1;
+    ++line_;
+
+    if (line == "}") {
+        if (openBlocks_.empty()) Fail("'}' closes no open block");
+        openBlocks_.pop_back();
+    } else if (!line.empty() && line.back() == '{') {
+        openBlocks_.push_back(line_);
+    }
+    return true;
+}
+
+void LineReader::Rewind() {
+    next_ = text_.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    line_ = 0;
+    openBlocks_.clear();
+}
+
+void LineReader::Fail(const std::string& what) const { throw InputError(path_, line_, what); }
+
+// --- Lesson 1.2: keys and values ---------------------------------------------
+
+namespace {
+bool IsBlank(char c) { return c == ' ' || c == '\t'; }
+bool IsSeparator(char c) { return IsBlank(c) || c == ':'; }
+
+std::string Shorten(std::string_view text) {
+    return text.size() <= 40 ? std::string(text) : std::string(text.substr(0, 40)) + "...";
+}
+}  // namespace
+
+std::string_view KeyOf(std::string_view line) {
+    size_t end = 0;
+    while (end < line.size() && !IsBlank(line[end])) ++end;
+    return line.substr(0, end);
+}
+
+bool KeyIs(std::string_view line, std::string_view key) {
+    std::string_view first = KeyOf(line);
+    if (first.size() != key.size()) return false;
+    for (size_t i = 0; i < key.size(); ++i)
+        if (std::toupper((unsigned char)first[i]) != std::toupper((unsigned char)key[i])) return false;
+    return true;
+}
+
+ValueScanner::ValueScanner(const LineReader& reader, std::string_view line)
+    : reader_(reader), key_(KeyOf(line)), rest_(line.substr(KeyOf(line).size())) {}
+
+void ValueScanner::Fail(const std::string& what) const { reader_.Fail(std::string(key_) + ": " + what); }
+
+bool ValueScanner::AtEnd() {
+    while (!rest_.empty() && IsSeparator(rest_.front())) rest_.remove_prefix(1);
+    return rest_.empty();
+}
+
+std::string_view ValueScanner::NextToken(const char* what) {
+    if (AtEnd()) Fail(std::string("missing ") + what);
+    size_t end = 0;
+    while (end < rest_.size() && !IsSeparator(rest_[end])) ++end;
+    std::string_view token = rest_.substr(0, end);
+    rest_.remove_prefix(end);
+    return token;
+}
+
+// Some exporters write "+2.0000"; std::from_chars reads no '+', so drop it.
+std::string_view WithoutPlus(std::string_view token) {
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+    return token;
+}
+
+int ValueScanner::Int(const char* what) {
+    std::string_view token = NextToken(what);
+    int value = 0;
+    std::string_view digits = WithoutPlus(token);
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) Fail(std::string(what) + " '" + Shorten(token) + "' is out of range");
+    if (ec != std::errc() || end != digits.data() + digits.size())
+        Fail(std::string("expected a whole number for ") + what + ", found '" + Shorten(token) + "'");
+    return value;
+}
+
+float ValueScanner::Float(const char* what) {
+    std::string_view token = NextToken(what);
+    float value = 0;
+    std::string_view digits = WithoutPlus(token);
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) Fail(std::string(what) + " '" + Shorten(token) + "' is out of range");
+    if (ec != std::errc() || end != digits.data() + digits.size())
+        Fail(std::string("expected a number for ") + what + ", found '" + Shorten(token) + "'");
+    if (!std::isfinite(value)) Fail(std::string(what) + " is not a finite number ('" + Shorten(token) + "')");
+    return value;
+}
+
+std::string ValueScanner::Quoted(const char* what) {
+    while (!rest_.empty() && IsBlank(rest_.front())) rest_.remove_prefix(1);
+    if (rest_.empty() || rest_.front() != '"') Fail(std::string("expected a quoted ") + what);
+    size_t close = rest_.find('"', 1);
+    if (close == std::string_view::npos) Fail(std::string("the quoted ") + what + " has no closing quote");
+    std::string text(rest_.substr(1, close - 1));
+    rest_.remove_prefix(close + 1);
+    return text;
+}
+
+std::string ValueScanner::Word(const char* what) { return std::string(NextToken(what)); }
+
+void ValueScanner::Expect(std::string_view label) {
+    std::string_view token = NextToken(std::string(label).c_str());
+    if (!KeyIs(token, label)) Fail("expected '" + std::string(label) + "', found '" + Shorten(token) + "'");
+}
+
+}  // namespace ase
