@@ -28,4 +28,9 @@ target_compile_options(ase_common_core PUBLIC ${ASE_WARNINGS})
 add_library(ase_common_viewer STATIC
   app.cpp window.cpp headless.cpp camera.cpp grid.cpp
   shader.cpp renderer.cpp image.cpp texture.cpp)
-target_link_libraries(ase_common_viewer PUBLIC ase_common_core glad_gl glm::glm glfw PkgConfig::OSMESA PkgConfig::STB)
+# OSMesa: its headers here, its library opened at run time (headless.cpp).
+find_library(ASE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+get_filename_component(ASE_OSMESA_LIBRARY ${ASE_OSMESA_LIBRARY} REALPATH)
+target_include_directories(ase_common_viewer PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(ase_common_viewer PRIVATE ASE_OSMESA_LIBRARY="${ASE_OSMESA_LIBRARY}")
+target_link_libraries(ase_common_viewer PUBLIC ase_common_core glad_gl glm::glm glfw PkgConfig::STB ${CMAKE_DL_LIBS})

@@ -23,11 +23,14 @@ Viewer::Viewer(const StepInfo& step, Lesson& lesson, Context context)
 Viewer::~Viewer() { Shutdown(); }
 
 void Viewer::Init() {
-    renderer_ = std::make_unique<Renderer>();
-    grid_ = std::make_unique<Grid>();
     initialized_ = true;  // from here on Shutdown must call Destroy, even if Init throws
     lesson_.Init(context_);
     camera_.Frame(context_.BoundsMin(), context_.BoundsMax());
+}
+
+void Viewer::CreateDevice() {
+    renderer_ = std::make_unique<Renderer>();
+    grid_ = std::make_unique<Grid>();
     grid_->Build(context_.BoundsMin(), context_.BoundsMax());
 }
 
@@ -114,6 +117,8 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
                     "  --size WxH         frame size in pixels (default 800x600)\n"
                     "  --frame N          show the scene at frame N\n"
                     "  --time SECONDS     show the scene SECONDS after its first frame\n"
+                    "  --bench N          render N frames headless, a scene frame apart, and print\n"
+                    "                     the frame rate (the last frame is the screenshot)\n"
                     "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
                     "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
                     "screenshot, Esc quits. Space plays or pauses, , and . step a frame, [ and ] change\n"
@@ -135,8 +140,11 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
         return ReportError(e);
     }
 
+    // The model is read before any window or GL context is made: bad input is
+    // reported at once, and a --headless run that fails never starts OpenGL.
     Viewer viewer(step, lesson, std::move(context));
     try {
+        viewer.Init();
         if (!options.headless) {
             if (DisplayAvailable()) {
                 int result = RunWindowed(viewer);
@@ -149,7 +157,8 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
         }
         return RunHeadless(viewer);
     } catch (const InputError& e) {
-        return ReportError(e);  // the backend has already shut the lesson down
+        viewer.Shutdown();  // no GL objects were made yet: Destroy only frees memory
+        return ReportError(e);
     }
 }
 

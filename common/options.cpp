@@ -73,6 +73,12 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
         } else if (a == "--size") ParseSize(args.Value(a), o.width, o.height);
         else if (a == "--frame") o.frame = ParseNumber(a, args.Value(a));
         else if (a == "--time") o.seconds = ParseNumber(a, args.Value(a));
+        else if (a == "--bench") {
+            double frames = ParseNumber(a, args.Value(a));
+            if (frames < 1 || frames > 1e6 || frames != double(int(frames))) throw UsageError("--bench wants a whole number of frames");
+            o.benchFrames = int(frames);
+            o.headless = true;
+        }
         else SetModel(o.model, a);
     }
     if (o.frame && o.seconds) throw UsageError("--frame and --time exclude each other");

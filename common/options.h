@@ -36,6 +36,7 @@ struct ViewerOptions {
     int height = 600;
     std::optional<double> frame;    // --frame N   (a frame number of the scene)
     std::optional<double> seconds;  // --time SECONDS
+    int benchFrames = 0;             // --bench N: render N frames headless, print the frame rate
     bool help = false;
     std::map<std::string, std::string> stepOptions;  // the step's own options given: flag -> value ("" for a switch)
 };

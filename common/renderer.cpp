@@ -57,6 +57,8 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         std::swap(vbo_, other.vbo_);
         std::swap(ibo_, other.ibo_);
         std::swap(indexCount_, other.indexCount_);
+        std::swap(pendingVertices_, other.pendingVertices_);
+        std::swap(pendingIndices_, other.pendingIndices_);
     }
     return *this;
 }
@@ -69,11 +71,21 @@ void GpuMesh::Release() {
     if (vao_) glDeleteVertexArrays(1, &vao_);
     vao_ = vbo_ = ibo_ = 0;
     indexCount_ = 0;
+    pendingVertices_.clear();
+    pendingIndices_.clear();
 }
 
 void GpuMesh::Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices) {
     Release();
     if (vertices.empty() || indices.empty()) return;
+    pendingVertices_ = vertices;
+    pendingIndices_ = indices;
+    indexCount_ = GLsizei(indices.size());
+}
+
+void GpuMesh::Realize() const {
+    const std::vector<RenderVertex>& vertices = pendingVertices_;
+    const std::vector<std::uint32_t>& indices = pendingIndices_;
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &vbo_);
     glGenBuffers(1, &ibo_);
@@ -87,11 +99,13 @@ void GpuMesh::Upload(const std::vector<RenderVertex>& vertices, const std::vecto
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
     glBindVertexArray(0);
-    indexCount_ = GLsizei(indices.size());
+    pendingVertices_ = {};
+    pendingIndices_ = {};
 }
 
 void GpuMesh::Draw() const {
     if (indexCount_ == 0) return;
+    if (vao_ == 0) Realize();
     glBindVertexArray(vao_);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);

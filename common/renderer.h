@@ -21,7 +21,10 @@ struct RenderVertex {
     glm::vec2 uv{0.0f};
 };
 
-// Vertex and index buffers of one mesh on the GPU (owns them; move-only).
+// Vertex and index buffers of one mesh on the GPU (owns them; move-only). Upload
+// keeps the arrays and the first Draw sends them to the GPU, so a step can build
+// its meshes in Init before the framework has made the GL context (the model is
+// read, and bad input reported, before any window or OpenGL is started).
 class GpuMesh {
 public:
     GpuMesh() = default;
@@ -37,7 +40,10 @@ public:
 
 private:
     void Release();
-    GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    void Realize() const;  // the pending arrays into GL buffers
+    mutable std::vector<RenderVertex> pendingVertices_;
+    mutable std::vector<std::uint32_t> pendingIndices_;
+    mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
     GLsizei indexCount_ = 0;
 };
 

@@ -13,10 +13,13 @@ namespace fs = std::filesystem;
 
 namespace ase {
 
-Texture::Texture(Texture&& other) noexcept { std::swap(id_, other.id_); }
+Texture::Texture(Texture&& other) noexcept { *this = std::move(other); }
 
 Texture& Texture::operator=(Texture&& other) noexcept {
     std::swap(id_, other.id_);
+    std::swap(pending_, other.pending_);
+    std::swap(width_, other.width_);
+    std::swap(height_, other.height_);
     return *this;
 }
 
@@ -40,7 +43,7 @@ bool Texture::Load(const std::string& path, std::string& why) {
         why = std::string("cannot decode the image (") + stbi_failure_reason() + ")";
         return false;
     }
-    Upload(width, height, pixels);  // top row first: no flip (see the header)
+    Keep(width, height, pixels);  // top row first: no flip (see the header)
     stbi_image_free(pixels);
     return true;
 }
@@ -54,20 +57,29 @@ void Texture::MakeChecker() {
             unsigned char* p = &rgba[size_t(y * kSize + x) * 4];
             p[0] = odd ? 230 : 90, p[1] = odd ? 40 : 90, p[2] = odd ? 200 : 90, p[3] = 255;
         }
-    Upload(kSize, kSize, rgba.data());
+    Keep(kSize, kSize, rgba.data());
 }
 
-void Texture::Upload(int width, int height, const unsigned char* rgba) {
-    if (!id_) glGenTextures(1, &id_);
+void Texture::Keep(int width, int height, const unsigned char* rgba) {
+    pending_.assign(rgba, rgba + size_t(width) * size_t(height) * 4);
+    width_ = width;
+    height_ = height;
+}
+
+GLuint Texture::Id() const {
+    if (id_ != 0 || pending_.empty()) return id_;
+    glGenTextures(1, &id_);
     glBindTexture(GL_TEXTURE_2D, id_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, pending_.data());
+    pending_ = {};
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glBindTexture(GL_TEXTURE_2D, 0);
+    return id_;
 }
 
 // --- Finding a *BITMAP ---------------------------------------------------------

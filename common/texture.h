@@ -2,10 +2,12 @@
 //
 // Images are uploaded top row first, as stb_image gives them and as Direct3D
 // stores them, so texture v = 0 is the image's top row; the lesson's 1 - v turns
-// Max's v (0 at the bottom) into that. Mipmapped, repeating.
+// Max's v (0 at the bottom) into that. Mipmapped, repeating. Like GpuMesh, a
+// texture is decoded when loaded and sent to the GPU when first drawn.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/gl.h"
 
@@ -26,12 +28,14 @@ public:
     // The fallback for a missing or broken image: a magenta and grey checker, hard to mistake.
     void MakeChecker();
 
-    bool Empty() const { return id_ == 0; }
-    GLuint Id() const { return id_; }
+    bool Empty() const { return id_ == 0 && pending_.empty(); }
+    GLuint Id() const;  // the GL texture (made on the first call; needs the GL context)
 
 private:
-    void Upload(int width, int height, const unsigned char* rgba);
-    GLuint id_ = 0;
+    void Keep(int width, int height, const unsigned char* rgba);
+    mutable std::vector<unsigned char> pending_;  // RGBA8, top row first, until uploaded
+    int width_ = 0, height_ = 0;
+    mutable GLuint id_ = 0;
 };
 
 // Where a *BITMAP path from another machine is found on this one. Real exports

@@ -19,9 +19,11 @@ public:
     Viewer(const StepInfo& step, Lesson& lesson, Context context);
     ~Viewer();
 
-    // With a current GL context: the lesson's Init, then camera and grid fitted to its bounds.
-    // Throws InputError for bad input.
+    // Before any GL context: the lesson's Init (it reads the model; its GPU objects
+    // upload when first drawn), then the camera fitted to its bounds. Throws InputError.
     void Init();
+    // With a current GL context: the renderer and the grid.
+    void CreateDevice();
     void Shutdown();  // the lesson's Destroy and the GPU objects, before the context goes
 
     void FrameMove(double seconds);

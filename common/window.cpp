@@ -129,7 +129,7 @@ int RunWindowed(Viewer& viewer) {
     GlfwWindow window(title, options.width, options.height);
     if (!window.Ready()) return -1;  // the caller falls back to headless
     ShutdownGuard guard{viewer};
-    viewer.Init();
+    viewer.CreateDevice();
 
     WindowState state{viewer, Clock(viewer.StartSeconds())};
     GLFWwindow* handle = window.Handle();

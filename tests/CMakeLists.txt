@@ -164,6 +164,13 @@ foreach(step IN ITEMS asa25_hierarchic asa26_interpolation)
   endforeach()
 endforeach()
 add_printed(asa25_hierarchic print_world_arm_frame40 --print-world 40 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
+# The benchmark of the animation update (tests/benchmark.sh runs it; not a test).
+file(GLOB bench_sources ${CMAKE_SOURCE_DIR}/steps/asa26_interpolation/*.cpp)
+list(FILTER bench_sources EXCLUDE REGEX "/main\\.cpp$")
+add_executable(bench_animation bench_animation.cpp ${bench_sources})
+target_include_directories(bench_animation PRIVATE ${CMAKE_SOURCE_DIR}/steps/asa26_interpolation)
+target_link_libraries(bench_animation PRIVATE ase_common_viewer)
+
 # Lesson 3.6: poses between samples, at fractional times.
 foreach(seconds IN ITEMS 0.4 1.25 2.9)
   add_snapshot(asa26_interpolation arm_time${seconds} --time ${seconds})

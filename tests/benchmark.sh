@@ -37,3 +37,40 @@ for dir in steps/*/; do
   printf '%-44s %8s s   (target < 0.5 s; median of %d)\n' "headless render 640x480: $step" \
     "$(printf '%s\n' "${times[@]}" | median)" "$runs"
 done
+
+# asa13: loading a large real export (parse, textures, GL context, GPU upload, one
+# 64x64 frame) against assimp's importer on the same file, in the same run: wall
+# time and peak memory of each process. Most of ours is Mesa's llvmpipe starting.
+corpus=../shared/corpus
+measure() {  # prints "SECONDS KILOBYTES" for a command: median time of $runs, the peak memory of the last
+  local times=() peak=0
+  for _ in $(seq $runs); do
+    /usr/bin/time -f "%e %M" -o "$scratch/time" "$@" > /dev/null 2>&1
+    read -r t peak < "$scratch/time"
+    times+=("$t")
+  done
+  echo "$(printf '%s\n' "${times[@]}" | median) $peak"
+}
+if [ -d "$corpus" ]; then
+  printf '\n%-44s %10s %10s %12s %12s\n' "asa13 load vs assimp info" "asa13 s" "assimp s" "asa13 MB" "assimp MB"
+  for file in "nlinelast/LastProject/ASE File/Map/Stage_Beta_Box.ASE" "tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase"; do
+    read -r ours_s ours_kb < <(measure build/bin/asa13_texture "$corpus/$file" --headless --size 64x64 --screenshot "$scratch/load.png")
+    read -r theirs_s theirs_kb < <(measure assimp info "$corpus/$file")
+    read -r parse_s parse_kb < <(measure build/bin/asa21_tm "$corpus/$file" --print-tm)
+    printf '%-44s %10s %10s %12.1f %12.1f   time x%.2f, memory x%.2f of assimp\n' "$(basename "$file")" "$ours_s" "$theirs_s" \
+      "$(awk -v k="$ours_kb" 'BEGIN { print k / 1024 }')" "$(awk -v k="$theirs_kb" 'BEGIN { print k / 1024 }')" \
+      "$(awk -v a="$ours_s" -v b="$theirs_s" 'BEGIN { print (b > 0 ? a / b : 0) }')" \
+      "$(awk -v a="$ours_kb" -v b="$theirs_kb" 'BEGIN { print (b > 0 ? a / b : 0) }')"
+    printf '%-44s %10s %10s %12.1f   (the parse alone, no OpenGL: asa21 --print-tm, the same parser)\n' \
+      "  parse only" "$parse_s" "" "$(awk -v k="$parse_kb" 'BEGIN { print k / 1024 }')"
+  done
+
+  # asa26: the whole MotionCaptureROM animation (1358 frames, 31 nodes) headless at 640x480.
+  printf '\n'
+  build/bin/asa26_interpolation "$corpus/assimp/test/models/ASE/MotionCaptureROM.ase" --bench 1358 --size 640x480 \
+    --screenshot "$scratch/bench.png" | grep "frames a second" | sed 's/^/asa26 MotionCaptureROM: /'
+fi
+
+# The animation update alone on synthetic hierarchies (linear in the node count).
+printf '\n'
+build/bin/bench_animation

@@ -23,7 +23,8 @@ glm::mat4 ScaleMatrix(const glm::vec3& scale, const glm::quat& axes) {
 
 }  // namespace
 
-LocalParts Decompose(const glm::mat4& local) {
+LocalParts RestOf(const AseNode& node) {
+    const glm::mat4& local = node.tmLocal;
     LocalParts parts;
     parts.position = glm::vec3(local[3]);
     glm::mat3 m(local);
@@ -55,7 +56,7 @@ glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick) {
 
 Animator::Animator(const AseFile& file) : worlds_(file.nodes.size(), glm::mat4(1.0f)) {
     rest_.reserve(file.nodes.size());
-    for (const AseNode& node : file.nodes) rest_.push_back(Decompose(node.tmLocal));
+    for (const AseNode& node : file.nodes) rest_.push_back(RestOf(node));
 }
 
 void Animator::Evaluate(const AseFile& file, double tick) {
@@ -87,10 +88,9 @@ int CheckAgainstFile(const AseFile& file, std::FILE* out) {
 
     double maxLocal = 0, maxVertex = 0;
     bool ok = true;
-    std::vector<LocalParts> rest;
     for (const AseNode& node : file.nodes) {
         if (node.track.Empty()) continue;
-        glm::mat4 fromTracks = LocalAt(node, Decompose(node.tmLocal), tick);
+        glm::mat4 fromTracks = LocalAt(node, RestOf(node), tick);
         double error = 0;
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) error = std::max(error, double(std::abs(fromTracks[c][r] - node.tmLocal[c][r])));

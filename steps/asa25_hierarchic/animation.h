@@ -26,7 +26,7 @@ struct LocalParts {
     glm::quat rotation{1, 0, 0, 0};
     glm::vec3 scale{1.0f};
 };
-LocalParts Decompose(const glm::mat4& local);
+LocalParts RestOf(const AseNode& node);  // its static local matrix taken apart
 
 // The node's local matrix at `tick`.
 glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick);

@@ -22,15 +22,14 @@ struct Bracket {
 };
 
 template <class Key>
-Bracket<Key> KeysAround(const std::vector<Key>& keys, double tick) {
+Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
     Bracket<Key> b;
     auto after = std::upper_bound(keys.begin(), keys.end(), tick, [](double t, const Key& key) { return t < key.tick; });
     if (after == keys.begin()) return b;
     b.from = b.to = &*(after - 1);
     if (after == keys.end()) return b;
     b.to = &*after;
-    int step = b.to->tick - b.from->tick;  // the sampling step: the shortest gap of the track
-    for (size_t i = 1; i < keys.size(); ++i) step = std::min(step, std::max(keys[i].tick - keys[i - 1].tick, 1));
+    step = std::min(step, b.to->tick - b.from->tick);
     double moveStart = b.to->tick - step;
     b.t = tick <= moveStart ? 0.0 : (tick - moveStart) / step;
     return b;
@@ -38,6 +37,14 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, double tick) {
 
 // Slerp along the shorter arc: q and -q are the same rotation, so turn the second
 // key to the same side as the first before blending.
+// The shortest gap between two samples of a track.
+template <class Key>
+int SamplingStep(const std::vector<Key>& keys) {
+    int step = 1 << 30;
+    for (size_t i = 1; i < keys.size(); ++i) step = std::min(step, std::max(keys[i].tick - keys[i - 1].tick, 1));
+    return step;
+}
+
 glm::quat Slerp(const glm::quat& from, glm::quat to, double t) {
     if (t <= 0) return from;  // at a sample: exactly the sample
     if (glm::dot(from, to) < 0) to = -to;
@@ -52,7 +59,8 @@ glm::mat4 ScaleMatrix(const glm::vec3& scale, const glm::quat& axes) {
 
 }  // namespace
 
-LocalParts Decompose(const glm::mat4& local) {
+LocalParts RestOf(const AseNode& node) {
+    const glm::mat4& local = node.tmLocal;
     LocalParts parts;
     parts.position = glm::vec3(local[3]);
     glm::mat3 m(local);
@@ -60,6 +68,9 @@ LocalParts Decompose(const glm::mat4& local) {
     parts.scale = mirror * glm::vec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
     glm::mat3 rotation(m[0] / parts.scale.x, m[1] / parts.scale.y, m[2] / parts.scale.z);
     parts.rotation = glm::normalize(glm::quat_cast(rotation));
+    parts.positionStep = SamplingStep(node.track.position);
+    parts.rotationStep = SamplingStep(node.track.rotation);
+    parts.scaleStep = SamplingStep(node.track.scale);
     return parts;
 }
 
@@ -68,14 +79,14 @@ glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick) {
     const AseTrack& track = node.track;
 
     glm::vec3 position = rest.position;
-    if (auto b = KeysAround(track.position, tick); b.from)
+    if (auto b = KeysAround(track.position, rest.positionStep, tick); b.from)
         position = glm::mix(b.from->position, b.to->position, float(b.t));
 
     glm::quat rotation = rest.rotation;
-    if (auto b = KeysAround(track.rotation, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
+    if (auto b = KeysAround(track.rotation, rest.rotationStep, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
 
     glm::mat4 scale = ScaleMatrix(rest.scale, glm::quat(1, 0, 0, 0));
-    if (auto b = KeysAround(track.scale, tick); b.from) {
+    if (auto b = KeysAround(track.scale, rest.scaleStep, tick); b.from) {
         float mirror = rest.scale.x < 0 ? -1.0f : 1.0f;
         glm::vec3 factors = glm::mix(b.from->scale, b.to->scale, float(b.t));
         scale = ScaleMatrix(mirror * factors, Slerp(b.from->axes, b.to->axes, b.t));
@@ -86,7 +97,7 @@ glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick) {
 
 Animator::Animator(const AseFile& file) : worlds_(file.nodes.size(), glm::mat4(1.0f)) {
     rest_.reserve(file.nodes.size());
-    for (const AseNode& node : file.nodes) rest_.push_back(Decompose(node.tmLocal));
+    for (const AseNode& node : file.nodes) rest_.push_back(RestOf(node));
 }
 
 void Animator::Evaluate(const AseFile& file, double tick) {
@@ -118,10 +129,9 @@ int CheckAgainstFile(const AseFile& file, std::FILE* out) {
 
     double maxLocal = 0, maxVertex = 0;
     bool ok = true;
-    std::vector<LocalParts> rest;
     for (const AseNode& node : file.nodes) {
         if (node.track.Empty()) continue;
-        glm::mat4 fromTracks = LocalAt(node, Decompose(node.tmLocal), tick);
+        glm::mat4 fromTracks = LocalAt(node, RestOf(node), tick);
         double error = 0;
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) error = std::max(error, double(std::abs(fromTracks[c][r] - node.tmLocal[c][r])));

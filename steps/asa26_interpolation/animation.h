@@ -26,8 +26,11 @@ struct LocalParts {
     glm::vec3 position{0.0f};
     glm::quat rotation{1, 0, 0, 0};
     glm::vec3 scale{1.0f};
+    // Lesson 3.6: each track's sampling step in ticks (its shortest gap), worked
+    // out once: a longer gap is a held value.
+    int positionStep = 1, rotationStep = 1, scaleStep = 1;
 };
-LocalParts Decompose(const glm::mat4& local);
+LocalParts RestOf(const AseNode& node);  // its static local matrix taken apart
 
 // The node's local matrix at `tick`.
 glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick);

@@ -13,7 +13,7 @@ constexpr float kPi = 3.14159265f;
 
 // The node's x axis after its local matrix at `tick`.
 glm::vec3 XAxisAt(const ase::AseNode& node, double tick) {
-    return glm::vec3(ase::LocalAt(node, ase::Decompose(node.tmLocal), tick)[0]);
+    return glm::vec3(ase::LocalAt(node, ase::RestOf(node), tick)[0]);
 }
 
 ase::AseNode TurningNode(float degreesAt0, float degreesAt800) {
@@ -30,19 +30,19 @@ TEST(Animation, ComponentsWithoutATrackComeFromTheStaticLocalMatrix) {
     node.tmLocal = glm::translate(glm::mat4(1.0f), glm::vec3(5, 6, 7)) *
                    glm::rotate(glm::mat4(1.0f), 0.5f, glm::vec3(0, 0, 1)) * glm::scale(glm::mat4(1.0f), glm::vec3(2));
     node.track.position.push_back({160, glm::vec3(1, 2, 3)});  // only a position track
-    glm::mat4 local = ase::LocalAt(node, ase::Decompose(node.tmLocal), 160);
+    glm::mat4 local = ase::LocalAt(node, ase::RestOf(node), 160);
     EXPECT_NEAR(local[3].x, 1, 1e-5);  // from the track
     for (int c = 0; c < 3; ++c)        // rotation and scale: the static ones, not identity
         for (int r = 0; r < 3; ++r) EXPECT_NEAR(local[c][r], node.tmLocal[c][r], 1e-5);
     // Before the track's first sample the static value holds.
-    EXPECT_NEAR(ase::LocalAt(node, ase::Decompose(node.tmLocal), 0)[3].x, 5, 1e-5);
+    EXPECT_NEAR(ase::LocalAt(node, ase::RestOf(node), 0)[3].x, 5, 1e-5);
 }
 
 TEST(Animation, AMirroredNodeKeepsItsMirrorUnderAScaleTrack) {
     ase::AseNode node;
     node.tmLocal = glm::scale(glm::mat4(1.0f), glm::vec3(-1, -1, -1));
     node.track.scale.push_back({0, glm::vec3(1), glm::quat(1, 0, 0, 0)});  // the file never writes the sign
-    glm::mat4 local = ase::LocalAt(node, ase::Decompose(node.tmLocal), 0);
+    glm::mat4 local = ase::LocalAt(node, ase::RestOf(node), 0);
     EXPECT_LT(glm::determinant(glm::mat3(local)), 0);
     EXPECT_NEAR(glm::length(glm::vec3(local[0]) - glm::vec3(-1, 0, 0)), 0, 1e-5);
 }
@@ -88,7 +88,7 @@ TEST(Animation, AGapLongerThanTheStepIsAHold) {
     ase::AseNode node;
     node.track.position = {{0, glm::vec3(0)}, {160, glm::vec3(1, 0, 0)}, {1600, glm::vec3(2, 0, 0)}};
     node.tmLocal = glm::mat4(1.0f);
-    auto x = [&](double tick) { return ase::LocalAt(node, ase::Decompose(node.tmLocal), tick)[3].x; };
+    auto x = [&](double tick) { return ase::LocalAt(node, ase::RestOf(node), tick)[3].x; };
     EXPECT_NEAR(x(80), 0.5, 1e-6);    // within a step: linear
     EXPECT_NEAR(x(1000), 1.0, 1e-6);  // in the gap: held
     EXPECT_NEAR(x(1520), 1.5, 1e-6);  // the last step before the next sample: moving
