@@ -122,7 +122,8 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
                     "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
                     "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
                     "screenshot, Esc quits. Space plays or pauses, , and . step a frame, [ and ] change\n"
-                    "the speed. The time runs only in a window; headless runs are fixed.\n",
+                    "the speed, L turns looping on and off. The time runs only in a window; headless\n"
+                    "runs are fixed.\n",
                     ViewerUsage(step.name, step.options).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
         if (!step.options.empty()) std::printf("\nThis step's own options:\n");
         for (const StepOption& option : step.options) {

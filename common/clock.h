@@ -14,6 +14,7 @@ public:
 
     double Seconds() const { return seconds_; }
     bool Playing() const { return playing_; }
+    bool Looping() const { return looping_; }
     double Speed() const { return speed_; }
 
     // Called once a frame in a window with the wall time that passed.
@@ -24,10 +25,24 @@ public:
     void Step(double seconds) { seconds_ = std::max(0.0, seconds_ + seconds); playing_ = false; }
     void ScaleSpeed(double factor) { speed_ = std::clamp(speed_ * factor, 1.0 / 16, 16.0); }
     void Set(double seconds) { seconds_ = std::max(0.0, seconds); }
+    void ToggleLoop() { looping_ = !looping_; }
+
+    // Keeps the time inside a timeline of `length` seconds: round again when
+    // looping, else stop at its end.
+    void Wrap(double length) {
+        if (length <= 0 || seconds_ <= length) return;
+        if (looping_) {
+            seconds_ = std::fmod(seconds_, length);
+        } else {
+            seconds_ = length;
+            playing_ = false;
+        }
+    }
 
 private:
     double seconds_;
     bool playing_ = true;
+    bool looping_ = true;
     double speed_ = 1;
 };
 

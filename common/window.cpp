@@ -47,12 +47,13 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
         case GLFW_KEY_F: if (action == GLFW_PRESS) s.viewer.wireframe = !s.viewer.wireframe; break;
         case GLFW_KEY_P:
         case GLFW_KEY_F12: if (action == GLFW_PRESS) s.screenshotRequested = true; break;
-        // Animation: space plays/pauses, , and . step a frame, [ and ] change the speed.
+        // Animation: space plays/pauses, , and . step a frame, [ and ] change the speed, L loops.
         case GLFW_KEY_SPACE: if (action == GLFW_PRESS) s.clock.TogglePlay(); break;
         case GLFW_KEY_COMMA: s.clock.Step(-s.viewer.SecondsPerFrame()); break;
         case GLFW_KEY_PERIOD: s.clock.Step(s.viewer.SecondsPerFrame()); break;
         case GLFW_KEY_LEFT_BRACKET: s.clock.ScaleSpeed(0.5); break;
         case GLFW_KEY_RIGHT_BRACKET: s.clock.ScaleSpeed(2.0); break;
+        case GLFW_KEY_L: if (action == GLFW_PRESS) s.clock.ToggleLoop(); break;
         default: break;
     }
 }
@@ -146,9 +147,7 @@ int RunWindowed(Viewer& viewer) {
         double now = glfwGetTime();
         if (!oneShot) state.clock.Advance(now - lastTime);
         lastTime = now;
-        // A timeline loops; a static scene has none.
-        double loop = viewer.LoopSeconds();
-        if (loop > 0 && state.clock.Seconds() > loop) state.clock.Set(std::fmod(state.clock.Seconds(), loop));
+        state.clock.Wrap(viewer.LoopSeconds());  // a static scene has no timeline
 
         int width = 0, height = 0;
         glfwGetFramebufferSize(handle, &width, &height);  // pixels, not screen units (HiDPI)
@@ -168,8 +167,10 @@ int RunWindowed(Viewer& viewer) {
         ++framesSinceTitle;
         if (now - titleTime >= 0.5) {
             char text[512];
-            std::snprintf(text, sizeof text, "%s - frame %.1f - %.0f fps", title.c_str(),
-                          viewer.FrameAt(state.clock.Seconds()), framesSinceTitle / (now - titleTime));
+            std::snprintf(text, sizeof text, "%s - frame %.1f%s x%g%s - %.0f fps", title.c_str(),
+                          viewer.FrameAt(state.clock.Seconds()), state.clock.Playing() ? "" : " (paused)",
+                          state.clock.Speed(), state.clock.Looping() ? "" : " no loop",
+                          framesSinceTitle / (now - titleTime));
             glfwSetWindowTitle(handle, text);
             titleTime = now;
             framesSinceTitle = 0;
