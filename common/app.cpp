@@ -117,6 +117,8 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
                     "  --size WxH         frame size in pixels (default 800x600)\n"
                     "  --frame N          show the scene at frame N\n"
                     "  --time SECONDS     show the scene SECONDS after its first frame\n"
+                    "  --load-only        read the model and its textures, report problems, exit:\n"
+                    "                     no window, no OpenGL (exit 0 when the model loads)\n"
                     "  --bench N          render N frames headless, a scene frame apart, and print\n"
                     "                     the frame rate (the last frame is the screenshot)\n"
                     "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
@@ -146,6 +148,10 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
     Viewer viewer(step, lesson, std::move(context));
     try {
         viewer.Init();
+        if (options.loadOnly) {
+            viewer.Shutdown();
+            return 0;
+        }
         if (!options.headless) {
             if (DisplayAvailable()) {
                 int result = RunWindowed(viewer);

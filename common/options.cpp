@@ -67,6 +67,7 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
         }
         if (a == "--help" || a == "-h") o.help = true;
         else if (a == "--headless") o.headless = true;
+        else if (a == "--load-only") o.loadOnly = true;
         else if (a == "--screenshot") {
             o.screenshot = std::string(args.Value(a));
             if (o.screenshot.empty()) throw UsageError("--screenshot needs a file name");

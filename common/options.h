@@ -3,6 +3,7 @@
 // Viewer steps (asa04 on):
 //   STEP [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
 //        [--frame N | --time SECONDS] [STEP OPTIONS] [--help]
+// and, for tests and benchmarks, --load-only and --bench N.
 // Text steps (asa01-asa03):
 //   STEP [MODEL] [--out FILE] [--help]
 // Unknown flags and bad values throw UsageError; main prints it with the usage line.
@@ -37,6 +38,7 @@ struct ViewerOptions {
     std::optional<double> frame;    // --frame N   (a frame number of the scene)
     std::optional<double> seconds;  // --time SECONDS
     int benchFrames = 0;             // --bench N: render N frames headless, print the frame rate
+    bool loadOnly = false;           // --load-only: read the model and its textures, then exit
     bool help = false;
     std::map<std::string, std::string> stepOptions;  // the step's own options given: flag -> value ("" for a switch)
 };

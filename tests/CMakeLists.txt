@@ -51,9 +51,14 @@ foreach(step IN LISTS ASE_STEPS)
   # The lesson model as the step shows it.
   add_snapshot(${step} default)
 
-  # Every broken file of tests/malformed/ against this step.
+  # Every broken file of tests/malformed/ against this step (rendered, too, by the newest).
+  list(GET ASE_STEPS -1 newest)
+  set(malformed_kind ${kind})
+  if(kind STREQUAL "viewer" AND step STREQUAL newest)
+    set(malformed_kind viewer-render)
+  endif()
   add_test(NAME malformed.${step}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:${step}> ${step} ${kind}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:${step}> ${step} ${malformed_kind}
                    ${OUT_DIR}/malformed/${step})
   set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
 
@@ -83,7 +88,6 @@ foreach(step IN LISTS ASE_STEPS)
     target_link_libraries(unit_animation_${step} PRIVATE ase_common_viewer GTest::gtest_main)
     gtest_discover_tests(unit_animation_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
   endif()
-  list(GET ASE_STEPS -1 newest)
   if(number EQUAL 13 OR step STREQUAL newest)
     # Every real export of the corpus loads and renders: in the lesson that reads
     # textures (2.3), and in the newest step, which carries every lesson before it.

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # tests/malformed/run.sh - runs one step's executable on every case of cases.txt.
 #
-#   run.sh STEP_EXE STEP_NAME KIND WORK_DIR     (KIND: text or viewer)
+#   run.sh STEP_EXE STEP_NAME KIND WORK_DIR     (KIND: text, viewer or viewer-render)
 #
+# viewer steps read each file with --load-only (no OpenGL: every error and warning
+# comes from reading); viewer-render (the newest step) also renders each one headless.
 # Checks, per case: no crash (exit >= 128) or hang (10 s guard); for an expected
 # error from this step on, exit 1 and exactly one stderr line "PATH:LINE: error: WHAT";
 # for an ok case, exit 0. Prints one line per case with its time.
@@ -38,14 +40,18 @@ while read -r name expect from; do
   count=$((count + 1))
   path=$(make_case "$name")
   args=("$path")
-  [ "$kind" = viewer ] && args+=(--headless --size 64x64 --screenshot "$work/out.png")
-  [ "$kind" = text ] && args+=(--out "$work/out.txt")
-  start=$(date +%s%N)
+  case $kind in
+    viewer) args+=(--load-only) ;;
+    viewer-render) args+=(--headless --size 64x64 --screenshot "$work/out.png") ;;
+    text) args+=(--out "$work/out.txt") ;;
+  esac
+  start=${EPOCHREALTIME/./}
   timeout 10 "$exe" "${args[@]}" > "$work/stdout" 2> "$work/stderr"
   status=$?
-  ms=$(( ($(date +%s%N) - start) / 1000000 ))
-  lines=$(wc -l < "$work/stderr")
-  first=$(head -1 "$work/stderr")
+  ms=$(( (${EPOCHREALTIME/./} - start) / 1000 ))
+  mapfile -t errors < "$work/stderr"
+  lines=${#errors[@]}
+  first=${errors[0]:-}
   verdict=ok
   if [ $status -ge 124 ]; then
     verdict="crashed or hung (exit $status)"
