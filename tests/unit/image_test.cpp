@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "common/image.h"
 
@@ -67,7 +70,7 @@ TEST(DiffImage, MarksDifferingPixelsInRed) {
 TEST(Png, SavesAndLoadsTheSamePixelsWithoutLeavingTemporaries) {
     ase::Image image = Solid(7, 5, 10);
     SetPixel(image, 3, 2, 222);
-    std::string dir = testing::TempDir() + "/png_round_trip";
+    std::string dir = testing::TempDir() + "/png_round_trip_" + std::to_string(::getpid());
     std::filesystem::create_directories(dir);
     ASSERT_TRUE(ase::SavePng(image, dir + "/a.png"));
     ase::Image loaded;

@@ -8,14 +8,18 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "ase_reader.h"
 #include "common/error.h"
 
 namespace {
 
-// A file in the test's temporary folder holding exactly `bytes`.
+// A file in the test's temporary folder holding exactly `bytes`. CTest runs the
+// tests of all steps at once, each test in its own process: the name is the
+// process's own, so no two tests write the same file.
 std::string WriteFile(const std::string& name, const std::string& bytes) {
-    std::string path = testing::TempDir() + "/" + std::to_string(ASE_STEP_NUMBER) + "_" + name;
+    std::string path = testing::TempDir() + "/ase_reader_test_" + std::to_string(::getpid()) + "_" + name;
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
 }
