@@ -3,6 +3,8 @@
 # Make the change in steps/STEP/ (uncommitted), then run this: it takes that change
 # (git diff of steps/STEP/) and patches the same files of every later step that
 # copied them. A step where the patch does not apply is named; fix it by hand.
+# Carry one fix at a time and commit it before the next: the diff of a later step
+# would otherwise hold the earlier carried fix too.
 #   bash docs/carry-forward.sh asa02
 set -eu
 cd "$(dirname "$0")/.."
@@ -14,8 +16,8 @@ status=0
 for dir in $(ls -d steps/asa*/ | sort); do
   step=$(basename "$dir")
   [[ "$step" > "$from" ]] || continue
-  if printf '%s\n' "$change" | patch -s -p1 --dry-run -d "$dir" > /dev/null 2>&1; then
-    printf '%s\n' "$change" | patch -s -p1 -d "$dir"
+  if printf '%s\n' "$change" | patch -s -p1 --no-backup-if-mismatch --dry-run -d "$dir" > /dev/null 2>&1; then
+    printf '%s\n' "$change" | patch -s -p1 --no-backup-if-mismatch -d "$dir"
     echo "  carried into $step"
   else
     echo "  DOES NOT APPLY to $step: carry it by hand"

@@ -429,6 +429,7 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
         if (search.found.empty()) {
             why = "not found (looked for " + search.searched + ")";
         } else if (textures[i].Load(search.found, why)) {
+            std::printf("bitmap \"%s\" is %s\n", material.bitmap.c_str(), search.found.c_str());
             continue;
         } else {
             why = "(found as " + search.found + ") cannot be used: " + why;

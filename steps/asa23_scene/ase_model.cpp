@@ -189,9 +189,6 @@ private:
                 scene.firstFrame = ValueScanner(reader_, line).Int("first frame");
             } else if (KeyIs(line, "*SCENE_LASTFRAME")) {
                 scene.lastFrame = ValueScanner(reader_, line).Int("last frame");
-                if (scene.lastFrame < scene.firstFrame)
-                    reader_.Fail("*SCENE_LASTFRAME " + std::to_string(scene.lastFrame) + " comes before *SCENE_FIRSTFRAME " +
-                                 std::to_string(scene.firstFrame));
             } else if (KeyIs(line, "*SCENE_FRAMESPEED")) {
                 scene.frameSpeed = ValueScanner(reader_, line).Int("frames a second");
                 if (scene.frameSpeed <= 0) reader_.Fail("*SCENE_FRAMESPEED must be at least 1 frame a second");
@@ -202,6 +199,9 @@ private:
                 SkipBlockIfOpened(reader_, line);
             }
         }
+        if (scene.lastFrame < scene.firstFrame)  // at the block's "}": the two may come in any order
+            reader_.Fail("*SCENE_LASTFRAME " + std::to_string(scene.lastFrame) + " comes before *SCENE_FIRSTFRAME " +
+                         std::to_string(scene.firstFrame));
     }
 
     // Lesson 2.3: *MATERIAL_LIST { *MATERIAL_COUNT n  *MATERIAL i { ... } ... }
@@ -546,6 +546,7 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
         if (search.found.empty()) {
             why = "not found (looked for " + search.searched + ")";
         } else if (textures[i].Load(search.found, why)) {
+            std::printf("bitmap \"%s\" is %s\n", material.bitmap.c_str(), search.found.c_str());
             continue;
         } else {
             why = "(found as " + search.found + ") cannot be used: " + why;

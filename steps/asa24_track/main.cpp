@@ -49,7 +49,8 @@ void PrintTrack(const char* what, const Keys& keys) {
         std::printf("    %-8s none\n", what);
         return;
     }
-    std::printf("    %-8s %5zu samples, ticks %d to %d\n", what, keys.size(), keys.front().tick, keys.back().tick);
+    std::printf("    %-8s %5zu sample%s, ticks %d to %d\n", what, keys.size(), keys.size() == 1 ? " " : "s",
+                keys.front().tick, keys.back().tick);
 }
 
 void PrintTracks(const ase::AseFile& file) {
@@ -61,7 +62,7 @@ void PrintTracks(const ase::AseFile& file) {
         PrintTrack("scale", node.track.scale);
         if (!node.track.rotation.empty()) {
             glm::quat last = node.track.rotation.back().rotation;
-            glm::vec3 axis = glm::axis(last);
+            glm::vec3 axis = glm::normalize(glm::axis(last));  // glm::axis loses length for tiny angles
             std::printf("    last rotation %.4f rad about (%.4f, %.4f, %.4f)\n", glm::angle(last), axis.x, axis.y, axis.z);
         }
     }
