@@ -130,7 +130,7 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
         if (!step.options.empty()) std::printf("\nThis step's own options:\n");
         for (const StepOption& option : step.options) {
             std::string flag = option.flag + (option.valueName.empty() ? "" : " " + option.valueName);
-            std::printf("  %-18s %s\n", flag.c_str(), option.help.c_str());
+            std::printf("  %-20s %s\n", flag.c_str(), option.help.c_str());
         }
         return 0;
     }
@@ -141,6 +141,8 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
         if (lesson.RunCommand(context, exitCode)) return exitCode;
     } catch (const InputError& e) {
         return ReportError(e);
+    } catch (const UsageError& e) {  // a step option's value it cannot use
+        return ReportUsageError(step.name, e, ViewerUsage(step.name, step.options));
     }
 
     // The model is read before any window or GL context is made: bad input is

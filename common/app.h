@@ -56,7 +56,7 @@ public:
     virtual ~Lesson() = default;
     // Before any window or GL context: a step option that only prints (asa21's
     // --print-tm, asa25's --check) is done here; return true and set exitCode to
-    // end the run. Bad input: throw InputError.
+    // end the run. Bad input: throw InputError; a bad option value: UsageError.
     virtual bool RunCommand(Context& context, int& exitCode) {
         (void)context, (void)exitCode;
         return false;

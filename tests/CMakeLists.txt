@@ -144,7 +144,7 @@ add_same_picture(asa23_scene asa22_tm_local default)
 add_printed(asa23_scene scene_sample --print-scene --frame 12.5 ${CORPUS}/DXProject/DXProject/data/ASE/Sample.ASE)
 add_printed(asa23_scene scene_defaults --print-scene --time 1 ${CMAKE_CURRENT_SOURCE_DIR}/malformed/no_scene.ASE)
 # Lesson 3.4 reads the tracks; nothing moves yet. A camera's second track is its target's.
-add_same_picture(asa24_track asa23_scene default)
+add_same_picture(asa24_track asa23_scene default ${CMAKE_SOURCE_DIR}/models/asa00_textured.ASE)
 add_printed(asa24_track tracks_camera_child --print-tracks ${CORPUS}/assimp/test/models/ASE/CameraRollAnimWithChildObject.ase)
 add_printed(asa24_track tracks_turret --print-tracks ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 

@@ -721,6 +721,25 @@ void AseModel::Create(const std::string& path) {
     if (splitVertices > 0)
         std::printf("%zu texture vertices were used with more than one position: split into vertices of their own\n",
                     splitVertices);
+    // Lesson 3.5: a model that moves needs a box that holds all its poses, so the
+    // camera sees all of it: each mesh's local box, posed at 16 times of the scene.
+    const AseScene& scene = file_.scene;
+    for (int i = 0; i <= 16; ++i) {
+        double frame = scene.firstFrame + (scene.lastFrame - scene.firstFrame) * i / 16.0;
+        animator_->Evaluate(file_, frame * scene.ticksPerFrame);
+        for (const AseMesh& mesh : file_.geometries) {
+            if (mesh.vertices.empty()) continue;
+            glm::vec3 lo(1e30f), hi(-1e30f);
+            for (const AseVertex& v : mesh.vertices) lo = glm::min(lo, glm::vec3(v.x, v.y, v.z)), hi = glm::max(hi, glm::vec3(v.x, v.y, v.z));
+            for (int corner = 0; corner < 8; ++corner) {
+                glm::vec3 c(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+                glm::vec3 p(animator_->Worlds()[size_t(mesh.node)] * glm::vec4(c, 1.0f));
+                boxMin = glm::min(boxMin, p);
+                boxMax = glm::max(boxMax, p);
+            }
+        }
+    }
+    animator_->Evaluate(file_, scene.TickAt(0));
     if (boxMin.x <= boxMax.x) {
         boundsMin_ = boxMin;
         boundsMax_ = boxMax;

@@ -17,6 +17,7 @@
 #include "animation.h"
 #include "ase_model.h"
 #include "common/app.h"
+#include "common/options.h"
 #include "model.h"
 
 namespace {
@@ -88,11 +89,8 @@ public:
             double frame = 0;
             std::string text = context.Option("--print-world");
             auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), frame);
-            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(frame)) {
-                std::fprintf(stderr, "%s: error: --print-world wants a frame number, not '%s'\n", ASE_STEP_NAME, text.c_str());
-                exitCode = 2;
-                return true;
-            }
+            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(frame))
+                throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
             ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), frame, stdout);
         } else {
             return false;

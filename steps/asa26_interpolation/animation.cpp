@@ -35,8 +35,6 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
     return b;
 }
 
-// Slerp along the shorter arc: q and -q are the same rotation, so turn the second
-// key to the same side as the first before blending.
 // The shortest gap between two samples of a track.
 template <class Key>
 int SamplingStep(const std::vector<Key>& keys) {
@@ -45,6 +43,8 @@ int SamplingStep(const std::vector<Key>& keys) {
     return step;
 }
 
+// Slerp along the shorter arc: q and -q are the same rotation, so turn the second
+// key to the same side as the first before blending.
 glm::quat Slerp(const glm::quat& from, glm::quat to, double t) {
     if (t <= 0) return from;  // at a sample: exactly the sample
     if (glm::dot(from, to) < 0) to = -to;

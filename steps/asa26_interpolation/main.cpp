@@ -3,7 +3,7 @@
 // Lesson 3.5 held each sample until the next, so the model moved in jumps. Now
 // (animation.cpp) a pose between two samples is blended: positions and scales
 // linearly, rotations by quaternion slerp along the shorter arc, at any
-// fractional time: --time 1.25 shows the pose a quarter second after frame 37.
+// fractional time: --time 1.25 is frame 37.5, half-way between two frames.
 // A gap longer than the sampling step is a held value (the exporter drops samples
 // that did not change), so the blend starts one step before the later sample.
 //
@@ -17,6 +17,7 @@
 #include "animation.h"
 #include "ase_model.h"
 #include "common/app.h"
+#include "common/options.h"
 #include "model.h"
 
 namespace {
@@ -88,11 +89,8 @@ public:
             double frame = 0;
             std::string text = context.Option("--print-world");
             auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), frame);
-            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(frame)) {
-                std::fprintf(stderr, "%s: error: --print-world wants a frame number, not '%s'\n", ASE_STEP_NAME, text.c_str());
-                exitCode = 2;
-                return true;
-            }
+            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(frame))
+                throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
             ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), frame, stdout);
         } else {
             return false;
