@@ -26,7 +26,7 @@ while IFS= read -r -d '' file; do
       echo "  FAIL  $rel should fail with '${must_fail[$rel]}', got exit $status"; failures=$((failures + 1))
     fi
   elif [ $status -eq 0 ] && [ "$others" -eq 0 ]; then
-    echo "  pass  $rel$( [ "$warnings" -gt 0 ] && echo " ($warnings texture warnings)")"
+    echo "  pass  $rel$( [ "$warnings" -gt 0 ] && echo " ($warnings warnings)")"
   else
     echo "  FAIL  $rel: exit $status: $(grep -v ": warning: " "$out/stderr" | head -2 | tr '\n' ' ')"; failures=$((failures + 1))
   fi
