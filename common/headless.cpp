@@ -71,11 +71,6 @@ private:
     bool ready_ = false;
 };
 
-// Shuts the lesson down before the context it was created in goes away.
-struct ShutdownGuard {
-    Viewer& viewer;
-    ~ShutdownGuard() { viewer.Shutdown(); }
-};
 
 }  // namespace
 

@@ -53,6 +53,13 @@ private:
     bool initialized_ = false;
 };
 
+// Shuts the lesson down (its GL objects) before the backend's context goes away:
+// declare it right after the context.
+struct ShutdownGuard {
+    Viewer& viewer;
+    ~ShutdownGuard() { viewer.Shutdown(); }
+};
+
 // The two backends. Both return the process exit code.
 int RunHeadless(Viewer& viewer);
 int RunWindowed(Viewer& viewer);

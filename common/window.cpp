@@ -117,10 +117,6 @@ private:
     bool ready_ = false;
 };
 
-struct ShutdownGuard {
-    Viewer& viewer;
-    ~ShutdownGuard() { viewer.Shutdown(); }
-};
 
 }  // namespace
 
