@@ -1,8 +1,8 @@
 // model.h - lesson 1.6: the model interface.
 //
 // The test driver should not care what kind of model it shows. Every model offers
-// the same four operations, and one creation function picks the implementation
-// from the file. Later lessons change what a model does inside (many objects,
+// the same four operations, and one creation function makes the model for a
+// file (here always an AseModel; a viewer of several formats would choose here). Later lessons change what a model does inside (many objects,
 // textures, animation) without touching the driver.
 #pragma once
 
