@@ -36,16 +36,22 @@ add_subdirectory(common)
 # add_step(NAME [TEXT]): one lesson step = one executable built from steps/NAME/*.cpp.
 # TEXT steps (asa01-asa03) print text and need no OpenGL.
 set(ASE_STEPS "" CACHE INTERNAL "")
+# The lesson's code (every .cpp but main.cpp) is compiled once, into NAME_lesson,
+# which the step and its unit tests share.
 function(add_step name)
   cmake_parse_arguments(STEP "TEXT" "" "" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/steps/${name}/*.cpp)
-  add_executable(${name} ${sources})
-  target_compile_definitions(${name} PRIVATE ASE_STEP_NAME="${name}")
+  file(GLOB lesson CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/steps/${name}/*.cpp)
+  list(FILTER lesson EXCLUDE REGEX "/main\\.cpp$")
+  add_library(${name}_lesson OBJECT ${lesson})
+  target_include_directories(${name}_lesson PUBLIC ${CMAKE_SOURCE_DIR}/steps/${name})
+  target_compile_definitions(${name}_lesson PUBLIC ASE_STEP_NAME="${name}")
+  add_executable(${name} ${CMAKE_SOURCE_DIR}/steps/${name}/main.cpp)
+  target_link_libraries(${name} PRIVATE ${name}_lesson)
   if(STEP_TEXT)
-    target_link_libraries(${name} PRIVATE ase_common_core)
+    target_link_libraries(${name}_lesson PUBLIC ase_common_core)
     set_property(TARGET ${name} PROPERTY ASE_STEP_KIND text)
   else()
-    target_link_libraries(${name} PRIVATE ase_common_viewer)
+    target_link_libraries(${name}_lesson PUBLIC ase_common_viewer)
     set_property(TARGET ${name} PROPERTY ASE_STEP_KIND viewer)
   endif()
   set(ASE_STEPS ${ASE_STEPS} ${name} CACHE INTERNAL "")
@@ -66,5 +72,8 @@ add_step(asa23_scene)
 add_step(asa24_track)
 add_step(asa25_hierarchic)
 add_step(asa26_interpolation)
+
+# `cmake --build build --target steps` builds every lesson and nothing else.
+add_custom_target(steps DEPENDS ${ASE_STEPS})
 
 add_subdirectory(tests)

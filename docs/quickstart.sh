@@ -6,7 +6,7 @@ set -eu
 cd "$(dirname "$0")/.."
 bash .ci/install-deps
 cmake --preset default > /dev/null
-cmake --build --preset default
+cmake --build --preset default --target steps
 newest=$(ls -d steps/asa*/ | sort | tail -1 | xargs basename)
 echo "running $newest"
 exec "build/bin/$newest" "$@"

@@ -9,7 +9,7 @@ target_link_libraries(image_compare PRIVATE ase_common_viewer)
 add_executable(unit_image unit/image_test.cpp)
 target_link_libraries(unit_image PRIVATE ase_common_viewer GTest::gtest_main)
 target_compile_definitions(unit_image PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(unit_image TEST_PREFIX "unit.image." DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(unit_image TEST_PREFIX "unit.image." DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST)
 
 # The real exports of other people (../shared/CONVENTIONS.md section 5), read in place.
 set(ASE_CORPUS_DIR ${CMAKE_SOURCE_DIR}/../shared/corpus CACHE PATH "The shared corpus of real ASE files")
@@ -62,32 +62,21 @@ foreach(step IN LISTS ASE_STEPS)
                    ${OUT_DIR}/malformed/${step})
   set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
 
-  # The step's own copy of the text helpers.
-  add_executable(unit_${step} unit/reader_test.cpp ${CMAKE_SOURCE_DIR}/steps/${step}/ase_reader.cpp)
-  target_include_directories(unit_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
-  target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number})
-  target_link_libraries(unit_${step} PRIVATE ase_common_core GTest::gtest_main)
-  gtest_discover_tests(unit_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
-
+  # Unit tests of the step's own copy of the lesson code: the text helpers, from
+  # lesson 2.1 on the geometry count, from lesson 3.5 on the animation maths.
+  set(unit_sources unit/reader_test.cpp)
   if(number GREATER_EQUAL 11)
-    # Lesson 2.1 on: every GEOMOBJECT is found (the step's own parser).
-    file(GLOB lesson_sources ${CMAKE_SOURCE_DIR}/steps/${step}/*.cpp)
-    list(FILTER lesson_sources EXCLUDE REGEX "/main\\.cpp$")
-    add_executable(unit_geometry_${step} unit/geometry_count_test.cpp ${lesson_sources})
-    target_include_directories(unit_geometry_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
-    target_compile_definitions(unit_geometry_${step} PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                               ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
-    target_link_libraries(unit_geometry_${step} PRIVATE ase_common_viewer GTest::gtest_main)
-    gtest_discover_tests(unit_geometry_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+    list(APPEND unit_sources unit/geometry_count_test.cpp)
   endif()
   if(number GREATER_EQUAL 25)
-    # Lessons 3.5 and 3.6: the animation maths on hand-made nodes.
-    add_executable(unit_animation_${step} unit/animation_test.cpp ${lesson_sources})
-    target_include_directories(unit_animation_${step} PRIVATE ${CMAKE_SOURCE_DIR}/steps/${step})
-    target_compile_definitions(unit_animation_${step} PRIVATE ASE_STEP_NUMBER=${number})
-    target_link_libraries(unit_animation_${step} PRIVATE ase_common_viewer GTest::gtest_main)
-    gtest_discover_tests(unit_animation_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30)
+    list(APPEND unit_sources unit/animation_test.cpp)
   endif()
+  add_executable(unit_${step} ${unit_sources})
+  target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
+  target_link_libraries(unit_${step} PRIVATE ${step}_lesson GTest::gtest_main)
+  gtest_discover_tests(unit_${step} TEST_PREFIX "unit.${step}." DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST)
+
   if(number EQUAL 13 OR step STREQUAL newest)
     # Every real export of the corpus loads and renders: in the lesson that reads
     # textures (2.3), and in the newest step, which carries every lesson before it.
@@ -169,11 +158,8 @@ foreach(step IN ITEMS asa25_hierarchic asa26_interpolation)
 endforeach()
 add_printed(asa25_hierarchic print_world_arm_frame40 --print-world 40 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
 # The benchmark of the animation update (tests/benchmark.sh runs it; not a test).
-file(GLOB bench_sources ${CMAKE_SOURCE_DIR}/steps/asa26_interpolation/*.cpp)
-list(FILTER bench_sources EXCLUDE REGEX "/main\\.cpp$")
-add_executable(bench_animation bench_animation.cpp ${bench_sources})
-target_include_directories(bench_animation PRIVATE ${CMAKE_SOURCE_DIR}/steps/asa26_interpolation)
-target_link_libraries(bench_animation PRIVATE ase_common_viewer)
+add_executable(bench_animation bench_animation.cpp)
+target_link_libraries(bench_animation PRIVATE asa26_interpolation_lesson)
 
 # Lesson 3.6: poses between samples, at fractional times.
 foreach(seconds IN ITEMS 0.4 1.25 2.9)
