@@ -535,7 +535,6 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
 }  // namespace
 
 void AseModel::Create(const std::string& path) {
-    path_ = path;
     file_ = LoadAseFile(path);
     PrintParts(file_);
     textures_ = LoadTextures(file_, path);

@@ -96,7 +96,6 @@ private:
     std::vector<GpuMesh> gpuMeshes_;  // one a geometry
     std::vector<glm::vec3> colors_;   // lesson 2.2: one a geometry, so each part can be told apart
     std::vector<Texture> textures_;   // lesson 2.3: one a material (empty when it has no bitmap)
-    std::string path_;
     glm::vec3 boundsMin_{-1.0f}, boundsMax_{1.0f};
 };
 

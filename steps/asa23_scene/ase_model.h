@@ -112,7 +112,6 @@ private:
     std::vector<GpuMesh> gpuMeshes_;  // one a geometry
     std::vector<glm::vec3> colors_;   // lesson 2.2: one a geometry, so each part can be told apart
     std::vector<Texture> textures_;   // lesson 2.3: one a material (empty when it has no bitmap)
-    std::string path_;
     double currentTick_ = 0;  // lesson 3.3: where FrameMove put the model in the scene's time
     glm::vec3 boundsMin_{-1.0f}, boundsMax_{1.0f};
 };

@@ -678,7 +678,6 @@ AseModel::AseModel() = default;
 AseModel::~AseModel() { Destroy(); }
 
 void AseModel::Create(const std::string& path) {
-    path_ = path;
     file_ = LoadAseFile(path);
     animator_ = std::make_unique<Animator>(file_);
     animator_->Evaluate(file_, file_.scene.TickAt(0));
