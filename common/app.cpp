@@ -11,10 +11,10 @@
 
 namespace ase {
 
-void Context::SetTimeline(double firstFrame, double lastFrame, double framesPerSecond) {
-    firstFrame_ = firstFrame;
-    lastFrame_ = std::max(firstFrame, lastFrame);
-    fps_ = framesPerSecond > 0 ? framesPerSecond : 30;
+void Context::SetTimeline(const Timeline& timeline) {
+    timeline_ = timeline;
+    timeline_.lastFrame = std::max(timeline.firstFrame, timeline.lastFrame);
+    if (timeline.framesPerSecond <= 0) timeline_.framesPerSecond = 30;
 }
 
 Viewer::Viewer(const StepInfo& step, Lesson& lesson, Context context)
@@ -77,13 +77,11 @@ Image Viewer::ReadFramebuffer(int width, int height) const {
 double Viewer::StartSeconds() const {
     const ViewerOptions& options = context_.Options();
     if (options.seconds) return *options.seconds;
-    if (options.frame) return std::max(0.0, (*options.frame - context_.FirstFrame()) / context_.FramesPerSecond());
+    if (options.frame) return std::max(0.0, context_.Times().SecondsAt(*options.frame));
     return 0;
 }
 
-double Viewer::LoopSeconds() const {
-    return (context_.LastFrame() - context_.FirstFrame()) / context_.FramesPerSecond();
-}
+double Viewer::LoopSeconds() const { return context_.Times().Length(); }
 
 bool WriteScreenshot(const Image& image, const std::string& path) {
     if (!SavePng(image, path)) return false;
@@ -102,6 +100,36 @@ bool DisplayAvailable() {
     return false;
 }
 
+namespace {
+
+// --help: the usage line, every option, the window's keys, and the step's own options.
+void PrintViewerHelp(const StepInfo& step) {
+    std::printf("%s\n\n"
+                "  MODEL              an ASE file (default: %s in %s)\n"
+                "  --headless         render offscreen with OSMesa, write a PNG, exit\n"
+                "  --screenshot FILE  render one frame to FILE (PNG) and exit\n"
+                "  --size WxH         frame size in pixels (default 800x600)\n"
+                "  --frame N          show the scene at frame N\n"
+                "  --time SECONDS     show the scene SECONDS after its first frame\n"
+                "  --load-only        read the model and its textures, report problems, exit:\n"
+                "                     no window, no OpenGL (exit 0 when the model loads)\n"
+                "  --bench N          render N frames headless, a scene frame apart, and print\n"
+                "                     the frame rate (the last frame is the screenshot)\n"
+                "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
+                "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
+                "screenshot, Esc quits. Space plays or pauses, , and . step a frame, [ and ] change\n"
+                "the speed, L turns looping on and off. The time runs only in a window; headless\n"
+                "runs are fixed.\n",
+                ViewerUsage(step.name, step.options).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
+    if (!step.options.empty()) std::printf("\nThis step's own options:\n");
+    for (const StepOption& option : step.options) {
+        std::string flag = option.flag + (option.valueName.empty() ? "" : " " + option.valueName);
+        std::printf("  %-20s %s\n", flag.c_str(), option.help.c_str());
+    }
+}
+
+}  // namespace
+
 int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
     ViewerOptions options;
     try {
@@ -110,28 +138,7 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
         return ReportUsageError(step.name, e, ViewerUsage(step.name, step.options));
     }
     if (options.help) {
-        std::printf("%s\n\n"
-                    "  MODEL              an ASE file (default: %s in %s)\n"
-                    "  --headless         render offscreen with OSMesa, write a PNG, exit\n"
-                    "  --screenshot FILE  render one frame to FILE (PNG) and exit\n"
-                    "  --size WxH         frame size in pixels (default 800x600)\n"
-                    "  --frame N          show the scene at frame N\n"
-                    "  --time SECONDS     show the scene SECONDS after its first frame\n"
-                    "  --load-only        read the model and its textures, report problems, exit:\n"
-                    "                     no window, no OpenGL (exit 0 when the model loads)\n"
-                    "  --bench N          render N frames headless, a scene frame apart, and print\n"
-                    "                     the frame rate (the last frame is the screenshot)\n"
-                    "\nIn the window: drag or arrows orbit, right-drag or A/D/Q/E pan, wheel or W/S zoom,\n"
-                    "R resets the camera, G toggles the grid, F toggles wireframe, P or F12 saves a\n"
-                    "screenshot, Esc quits. Space plays or pauses, , and . step a frame, [ and ] change\n"
-                    "the speed, L turns looping on and off. The time runs only in a window; headless\n"
-                    "runs are fixed.\n",
-                    ViewerUsage(step.name, step.options).c_str(), step.defaultModel.c_str(), ModelsDir().c_str());
-        if (!step.options.empty()) std::printf("\nThis step's own options:\n");
-        for (const StepOption& option : step.options) {
-            std::string flag = option.flag + (option.valueName.empty() ? "" : " " + option.valueName);
-            std::printf("  %-20s %s\n", flag.c_str(), option.help.c_str());
-        }
+        PrintViewerHelp(step);
         return 0;
     }
 

@@ -1,4 +1,4 @@
-// common/app.h - the lessons' test driver (lesson 1.4), shaped like a Direct3D sample
+// common/app.h - the lessons' test driver (asa04, section 1.4), shaped like a Direct3D sample
 // application: the framework creates the device (a GL 3.3 core context), then calls
 // the step's Init once, FrameMove and Render every frame, and Destroy at the end.
 //
@@ -14,6 +14,7 @@
 
 #include "common/options.h"
 #include "common/renderer.h"
+#include "common/timeline.h"
 
 namespace ase {
 
@@ -35,20 +36,18 @@ public:
     const ViewerOptions& Options() const { return options_; }
     // The box the camera and the grid are fitted to.
     void SetSceneBounds(const glm::vec3& boxMin, const glm::vec3& boxMax) { min_ = boxMin; max_ = boxMax; }
-    // The scene's frames, for --frame N and the window's frame counter (scene steps on).
-    void SetTimeline(double firstFrame, double lastFrame, double framesPerSecond);
+    // The scene's frames, for --frame N and the window's frame counter (asa23 on).
+    void SetTimeline(const Timeline& timeline);
 
     glm::vec3 BoundsMin() const { return min_; }
     glm::vec3 BoundsMax() const { return max_; }
-    double FirstFrame() const { return firstFrame_; }
-    double LastFrame() const { return lastFrame_; }
-    double FramesPerSecond() const { return fps_; }
+    const Timeline& Times() const { return timeline_; }
 
 private:
     std::string modelPath_;
     ViewerOptions options_;
     glm::vec3 min_{-1.0f}, max_{1.0f};
-    double firstFrame_ = 0, lastFrame_ = 0, fps_ = 30;
+    Timeline timeline_;  // a static model's: one frame
 };
 
 class Lesson {

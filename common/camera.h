@@ -24,7 +24,6 @@ public:
     glm::vec3 Eye() const;
     glm::mat4 View() const;
     glm::mat4 Projection(float aspect) const;
-    float Radius() const { return radius_; }
 
 private:
     glm::vec3 homeTarget_{0.0f};

@@ -24,7 +24,6 @@ public:
     void TogglePlay() { playing_ = !playing_; }
     void Step(double seconds) { seconds_ = std::max(0.0, seconds_ + seconds); playing_ = false; }
     void ScaleSpeed(double factor) { speed_ = std::clamp(speed_ * factor, 1.0 / 16, 16.0); }
-    void Set(double seconds) { seconds_ = std::max(0.0, seconds); }
     void ToggleLoop() { looping_ = !looping_; }
 
     // Keeps the time inside a timeline of `length` seconds: round again when

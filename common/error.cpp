@@ -13,4 +13,8 @@ int ReportError(const InputError& e) {
     return 1;
 }
 
+void Warn(const std::string& path, int line, const std::string& what) {
+    std::fprintf(stderr, "%s:%d: warning: %s\n", path.c_str(), line, what.c_str());
+}
+
 }  // namespace ase

@@ -18,7 +18,6 @@ public:
     // Sizes the grid to cover the box: lines every power of ten that fits.
     void Build(const glm::vec3& boxMin, const glm::vec3& boxMax);
     void Draw(const glm::mat4& viewProjection) const;
-    float Spacing() const { return spacing_; }
 
 private:
     GLuint program_ = 0, vao_ = 0, vbo_ = 0;

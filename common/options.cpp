@@ -8,6 +8,14 @@
 #include <string_view>
 
 namespace ase {
+
+std::optional<double> ToNumber(std::string_view text) {
+    double value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
 namespace {
 
 // Walks argv; flags take their value from the next argument.
@@ -28,11 +36,9 @@ private:
 };
 
 double ParseNumber(std::string_view flag, std::string_view text) {
-    double value = 0;
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0)
-        throw UsageError(std::string(flag) + " wants a number >= 0, not '" + std::string(text) + "'");
-    return value;
+    std::optional<double> value = ToNumber(text);
+    if (!value || *value < 0) throw UsageError(std::string(flag) + " wants a number >= 0, not '" + std::string(text) + "'");
+    return *value;
 }
 
 void ParseSize(std::string_view text, int& width, int& height) {

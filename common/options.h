@@ -11,16 +11,13 @@
 
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
-namespace ase {
+#include "common/error.h"
 
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+namespace ase {
 
 // An option of one step's own (asa21's --print-tm, asa25's --check, ...).
 struct StepOption {
@@ -48,6 +45,9 @@ struct TextOptions {
     std::string out;    // --out FILE; empty = stdout
     bool help = false;
 };
+
+// A command-line number: the whole text, finite; nothing otherwise.
+std::optional<double> ToNumber(std::string_view text);
 
 ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::vector<StepOption>& stepOptions = {});
 TextOptions ParseTextOptions(int argc, const char* const* argv);

@@ -36,7 +36,6 @@ public:
 
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
     void Draw() const;  // indexed triangles
-    bool Empty() const { return indexCount_ == 0; }
 
 private:
     void Release();

@@ -32,9 +32,9 @@ public:
 
     // The time the run starts at: --time, or --frame converted with the scene's frame rate.
     double StartSeconds() const;
-    double FrameAt(double seconds) const { return context_.FirstFrame() + seconds * context_.FramesPerSecond(); }
+    double FrameAt(double seconds) const { return context_.Times().FrameAt(seconds); }
     double LoopSeconds() const;  // length of the scene's timeline (0 for a static scene)
-    double SecondsPerFrame() const { return 1.0 / context_.FramesPerSecond(); }
+    double SecondsPerFrame() const { return 1.0 / context_.Times().framesPerSecond; }
 
     const StepInfo& Step() const { return step_; }
     const ViewerOptions& Options() const { return context_.Options(); }

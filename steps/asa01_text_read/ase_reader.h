@@ -1,4 +1,4 @@
-// ase_reader.h - lesson 1.1: read an ASE file line by line.
+// ase_reader.h - asa01 (section 1.1): read an ASE file line by line.
 //
 // An ASE file is text: one keyword and its values a line, blocks opened by a line
 // ending in '{' and closed by a line "}". The lesson reads it a line at a time and
@@ -18,9 +18,9 @@ std::string_view Trim(std::string_view line);
 
 class LineReader {
 public:
-    // Opens and reads the whole file. Throws InputError (line 0) when it cannot be
-    // opened, is a directory, is empty, or is not an ASE text file. Understands a
-    // UTF-8 byte-order mark and UTF-16 files (LE and BE, with their mark).
+    // Opens and reads the whole file (common/text_file.h: byte-order marks and
+    // UTF-16 are handled there). Throws InputError when it cannot be read, or its
+    // first line is not *3DSMAX_ASCIIEXPORT.
     explicit LineReader(std::string path);
 
     // The next line, trimmed; false at the end of the file. Keeps count of the
@@ -30,7 +30,6 @@ public:
     int Line() const { return line_; }            // number of the line last read, from 1
     const std::string& Path() const { return path_; }
     int Depth() const { return int(openBlocks_.size()); }  // blocks open after the last line
-    void Rewind();                                 // back to the first line
 
     // Throws InputError for the line last read: "PATH:LINE: error: WHAT".
     [[noreturn]] void Fail(const std::string& what) const;

@@ -1,4 +1,4 @@
-// asa01_text_read - lesson 1.1: read an ASE file line by line.
+// asa01_text_read - section 1.1: read an ASE file line by line.
 //
 // Reads the model a line at a time, trims spaces, tabs and line ends from both
 // ends of each line, and writes the trimmed text out (the lesson's "confirm" file)

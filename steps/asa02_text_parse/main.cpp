@@ -1,6 +1,6 @@
-// asa02_text_parse - lesson 1.2: keywords, key comparison, quoted strings.
+// asa02_text_parse - section 1.2: keywords, key comparison, quoted strings.
 //
-// Reads the model line by line (lesson 1.1), compares each line's key with the
+// Reads the model line by line (asa01, section 1.1), compares each line's key with the
 // keyword table below (case-insensitively), reads the values the table says the
 // key carries, and prints what it recognised: line number, key, values. Lines
 // whose key is not in the table are skipped, as the lesson's parser skips them.
@@ -67,7 +67,6 @@ std::string ReadValues(const ase::LineReader& reader, const std::string& line, c
             case 'i': text << values.Int("value"); break;
             case 'f': text << values.Float("value"); break;
             case 's': text << '"' << values.Quoted("string") << '"'; break;
-            case 'w': text << values.Word("word"); break;
             case '{': values.Expect("{"); text << '{'; break;
             case 'F': {
                 int index = values.Int("face number");

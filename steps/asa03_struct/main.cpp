@@ -1,4 +1,4 @@
-// asa03_struct - lesson 1.3: data structures for geometry.
+// asa03_struct - section 1.3: data structures for geometry.
 //
 // Parses the first *GEOMOBJECT's mesh into vertex and face arrays (ase_model.h):
 // the counts from *MESH_NUMVERTEX / *MESH_NUMFACES size the arrays, the lists
@@ -10,7 +10,7 @@
 #include <iostream>
 #include <string>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/error.h"
 #include "common/model_path.h"
 #include "common/options.h"

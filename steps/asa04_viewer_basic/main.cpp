@@ -1,18 +1,18 @@
-// asa04_viewer_basic - lesson 1.4: the test driver.
+// asa04_viewer_basic - section 1.4: the test driver.
 //
 // The framework (common/app.h) is the lessons' Direct3D-style application: it opens
 // the window (or a headless context), owns the camera, the grid and the keyboard,
 // and calls this step's Init, FrameMove and Render. Here Render draws the mesh
-// exactly as parsed in lesson 1.3. 3ds Max is Z up and the viewer is Y up, so
+// exactly as parsed in asa03 (section 1.3). 3ds Max is Z up and the viewer is Y up, so
 // the pyramid lies on its side, its apex pointing along +z, away from you:
-// lesson 1.5 fixes that.
+// asa05 (section 1.4) fixes that.
 //
 //   asa04_viewer_basic [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 
 namespace {

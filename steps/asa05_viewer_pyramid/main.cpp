@@ -1,4 +1,4 @@
-// asa05_viewer_pyramid - lesson 1.5: from 3ds Max's conventions to Direct3D's.
+// asa05_viewer_pyramid - section 1.4: from 3ds Max's conventions to Direct3D's.
 //
 // Max is right-handed and Z up; Direct3D (and this viewer, see common/camera.h)
 // is left-handed and Y up. The lesson's two rules live in the parser
@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 
 namespace {

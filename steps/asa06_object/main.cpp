@@ -1,9 +1,9 @@
-// asa06_object - lesson 1.6: a model interface and a creation function.
+// asa06_object - section 1.5: a model interface and a creation function.
 //
 // The driver no longer knows what an ASE mesh is: it asks CreateModel (model.h)
 // for an IModel and calls its FrameMove and Render. The parsing and the GPU
 // arrays moved behind the interface into AseModel (ase_model.cpp). The picture
-// is the same as lesson 1.5's, and a test checks that it is.
+// is the same as asa05's, and a test checks that it is.
 //
 //   asa06_object [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
 #include <memory>

@@ -1,4 +1,4 @@
-// asa11_geo_single - lesson 2.1: every GEOMOBJECT of a file.
+// asa11_geo_single - section 1.6: every GEOMOBJECT of a file.
 //
 // A 3ds Max export holds as many *GEOMOBJECTs as the scene had objects, and no
 // line says how many. The parser (ase_model.cpp) counts them in a first pass,

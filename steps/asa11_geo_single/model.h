@@ -1,4 +1,4 @@
-// model.h - lesson 1.6: the model interface.
+// model.h - asa06 (section 1.5): the model interface.
 //
 // The test driver should not care what kind of model it shows. Every model offers
 // the same four operations, and one creation function makes the model for a

@@ -1,202 +1,20 @@
 #include "ase_model.h"
 
-#include <algorithm>
-#include <cstdio>
 #include <cstdint>
-#include <filesystem>
+#include <cstdio>
 #include <iterator>
 
-#include "ase_reader.h"
-
 namespace ase {
-namespace {
-
-// Reads the next line of the block whose '{' made the reader's depth `depth`;
-// false once the block's closing "}" has been read.
-bool NextInBlock(LineReader& reader, int depth, std::string& line) {
-    return reader.ReadLine(line) && reader.Depth() >= depth;
-}
-
-// The line just read opened a block nobody here reads: skip to its "}".
-void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
-    if (line.empty() || line.back() != '{') return;
-    int depth = reader.Depth();
-    std::string inner;
-    while (NextInBlock(reader, depth, inner)) {
-    }
-}
-
-// A count read from the file sizes an array: refuse one the file cannot hold
-// (every entry needs a line of at least a few bytes), so a broken count cannot
-// make us allocate gigabytes.
-int ReadCount(LineReader& reader, const std::string& line, const char* what, std::uintmax_t fileSize) {
-    ValueScanner values(reader, line);
-    int count = values.Int(what);
-    if (count < 0) reader.Fail(std::string(KeyOf(line)) + " " + std::to_string(count) + " is negative");
-    if (std::uintmax_t(count) > fileSize / 8)
-        reader.Fail(std::string(KeyOf(line)) + " " + std::to_string(count) + " is more than a file of " +
-                    std::to_string(fileSize) + " bytes can hold");
-    return count;
-}
-
-class MeshParser {
-public:
-    explicit MeshParser(const std::string& path) : reader_(path) {
-        std::error_code ec;
-        fileSize_ = std::filesystem::file_size(path, ec);
-    }
-
-    AseFile Parse() {
-        // Lesson 2.1: the file does not say how many *GEOMOBJECTs it holds.
-        // Count them in a first pass over the top-level blocks...
-        int count = 0;
-        std::string line;
-        while (reader_.ReadLine(line))
-            if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT")) ++count;
-        if (count == 0) reader_.Fail("the file has no *GEOMOBJECT");
-
-        // ...then rewind, allocate them all, and parse each in a second pass.
-        reader_.Rewind();
-        AseFile file;
-        file.geometries.resize(size_t(count));
-        size_t next = 0;
-        while (reader_.ReadLine(line)) {
-            if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT")) ReadGeomObject(file.geometries[next++]);
-            else SkipBlockIfOpened(reader_, line);
-        }
-        return file;
-    }
-
-private:
-    void ReadGeomObject(AseMesh& mesh) {
-        int depth = reader_.Depth();
-        bool haveMesh = false;
-        std::string line;
-        while (NextInBlock(reader_, depth, line)) {
-            if (KeyIs(line, "*NODE_NAME")) {
-                mesh.nodeName = ValueScanner(reader_, line).Quoted("node name");
-            } else if (KeyIs(line, "*WIREFRAME_COLOR")) {
-                ValueScanner values(reader_, line);
-                for (float& c : mesh.wireColor) c = values.Float("colour");
-                mesh.hasWireColor = true;
-            } else if (KeyIs(line, "*MESH")) {
-                ReadMesh(mesh);
-                haveMesh = true;
-            } else {
-                SkipBlockIfOpened(reader_, line);
-            }
-        }
-        if (!haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has no *MESH");
-    }
-
-    void ReadMesh(AseMesh& mesh) {
-        int depth = reader_.Depth();
-        int numVertex = -1, numFaces = -1;
-        std::string line;
-        while (NextInBlock(reader_, depth, line)) {
-            if (KeyIs(line, "*MESH_NUMVERTEX")) {
-                numVertex = ReadCount(reader_, line, "vertex count", fileSize_);
-            } else if (KeyIs(line, "*MESH_NUMFACES")) {
-                numFaces = ReadCount(reader_, line, "face count", fileSize_);
-            } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
-                if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
-                ReadVertexList(mesh, numVertex);
-            } else if (KeyIs(line, "*MESH_FACE_LIST")) {
-                if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
-                ReadFaceList(mesh, numFaces, numVertex);
-            } else {
-                SkipBlockIfOpened(reader_, line);
-            }
-        }
-        if (int(mesh.vertices.size()) != std::max(numVertex, 0))
-            reader_.Fail("the *MESH has no *MESH_VERTEX_LIST for its " + std::to_string(numVertex) + " vertices");
-        if (int(mesh.faces.size()) != std::max(numFaces, 0))
-            reader_.Fail("the *MESH has no *MESH_FACE_LIST for its " + std::to_string(numFaces) + " faces");
-    }
-
-    // *MESH_VERTEX i x y z, i from 0 to count-1.
-    void ReadVertexList(AseMesh& mesh, int count) {
-        mesh.vertices.assign(size_t(count), AseVertex{0, 0, 0});
-        int depth = reader_.Depth(), read = 0;
-        std::string line;
-        while (NextInBlock(reader_, depth, line)) {
-            if (!KeyIs(line, "*MESH_VERTEX")) {
-                SkipBlockIfOpened(reader_, line);
-                continue;
-            }
-            ValueScanner values(reader_, line);
-            int index = values.Int("vertex number");
-            if (index < 0 || index >= count)
-                reader_.Fail("*MESH_VERTEX " + std::to_string(index) + " is outside *MESH_NUMVERTEX " + std::to_string(count));
-            // Lesson 1.5: Max is Z up, Direct3D is Y up: read x, z, y.
-            AseVertex& v = mesh.vertices[size_t(index)];
-            v.x = values.Float("x");
-            v.z = values.Float("y");
-            v.y = values.Float("z");
-            ++read;
-        }
-        if (read != count)
-            reader_.Fail("*MESH_VERTEX_LIST has " + std::to_string(read) + " vertices, but *MESH_NUMVERTEX says " +
-                         std::to_string(count));
-    }
-
-    // *MESH_FACE i: A: a B: b C: c AB: .. (the edge flags, smoothing group and material id are not read yet)
-    void ReadFaceList(AseMesh& mesh, int count, int numVertex) {
-        mesh.faces.assign(size_t(count), AseFace{0, 0, 0});
-        int depth = reader_.Depth(), read = 0;
-        std::string line;
-        while (NextInBlock(reader_, depth, line)) {
-            if (!KeyIs(line, "*MESH_FACE")) {
-                SkipBlockIfOpened(reader_, line);
-                continue;
-            }
-            ValueScanner values(reader_, line);
-            int index = values.Int("face number");
-            if (index < 0 || index >= count)
-                reader_.Fail("*MESH_FACE " + std::to_string(index) + " is outside *MESH_NUMFACES " + std::to_string(count));
-            AseFace& f = mesh.faces[size_t(index)];
-            // Lesson 1.5: swapping y and z mirrors the model, which turns every
-            // triangle over; reading the corners a, c, b turns it back.
-            values.Expect("A");
-            f.a = VertexIndex(values, "A", index, numVertex);
-            values.Expect("B");
-            f.c = VertexIndex(values, "B", index, numVertex);
-            values.Expect("C");
-            f.b = VertexIndex(values, "C", index, numVertex);
-            ++read;
-        }
-        if (read != count)
-            reader_.Fail("*MESH_FACE_LIST has " + std::to_string(read) + " faces, but *MESH_NUMFACES says " +
-                         std::to_string(count));
-    }
-
-    int VertexIndex(ValueScanner& values, const char* corner, int face, int numVertex) {
-        int v = values.Int(corner);
-        if (v < 0 || v >= numVertex)
-            reader_.Fail("*MESH_FACE " + std::to_string(face) + " uses vertex " + std::to_string(v) + ", but the mesh has " +
-                         std::to_string(std::max(numVertex, 0)) + " vertices");
-        return v;
-    }
-
-    LineReader reader_;
-    std::uintmax_t fileSize_ = 0;
-};
-
-}  // namespace
-
-AseFile LoadAseFile(const std::string& path) { return MeshParser(path).Parse(); }
-
-// --- Lesson 1.6: the model object ---------------------------------------------
 
 namespace {
-// Lesson 2.2: a part without its own *WIREFRAME_COLOR takes the next colour of this list.
+// asa12 (section 1.6): a part without its own *WIREFRAME_COLOR takes the next colour of this list.
 const glm::vec3 kPartColors[] = {{0.89f, 0.72f, 0.36f}, {0.45f, 0.66f, 0.86f}, {0.80f, 0.42f, 0.38f},
                                  {0.52f, 0.76f, 0.47f}, {0.74f, 0.56f, 0.82f}, {0.90f, 0.85f, 0.55f},
                                  {0.45f, 0.78f, 0.74f}, {0.86f, 0.60f, 0.70f}};
 }
 
 namespace {
-// Lesson 2.2: what the model is made of, one line a part (the first 30 of them).
+// asa12 (section 1.6): what the model is made of, one line a part (the first 30 of them).
 void PrintParts(const AseFile& file) {
     size_t vertices = 0, faces = 0;
     for (const AseMesh& mesh : file.geometries) vertices += mesh.vertices.size(), faces += mesh.faces.size();

@@ -1,7 +1,7 @@
-// asa12_geo_multi - lesson 2.2: one model made of many geometries.
+// asa12_geo_multi - section 1.6: one model made of many geometries.
 //
 // A game asset (a robot, a vehicle, a building) is exported as one *GEOMOBJECT a
-// part, each with its own name and *NODE_TM. The model loads them all (lesson 2.1)
+// part, each with its own name and *NODE_TM. The model loads them all (asa11, section 1.6)
 // and draws them as one: every part in its own colour, Max's object colour
 // (*WIREFRAME_COLOR) where the file has one, so you can see where each part ends.
 // At start the step lists the parts it read. Lesson model: models/asa00_robot.ASE.

@@ -1,4 +1,4 @@
-// ase_reader.h - lessons 1.1 and 1.2: read an ASE file line by line, then take each
+// ase_reader.h - asa01 and asa02 (sections 1.1 and 1.2): read an ASE file line by line, then take each
 // line apart into its key and values.
 //
 // An ASE file is text: one keyword and its values a line, blocks opened by a line
@@ -17,7 +17,7 @@ namespace ase {
 // The line without spaces, tabs, CR and LF at either end.
 std::string_view Trim(std::string_view line);
 
-// Lesson 1.2: key comparison. True when the line's first word is `key`, compared
+// asa02 (section 1.2): key comparison. True when the line's first word is `key`, compared
 // without regard to case (as the lesson's _strnicmp did), and the key is whole:
 // "*MESH_VERTEX" does not match "*MESH_VERTEX_LIST".
 bool KeyIs(std::string_view line, std::string_view key);
@@ -27,7 +27,7 @@ std::string_view KeyOf(std::string_view line);
 
 class LineReader;
 
-// Lesson 1.2: the values after the key, read left to right. Numbers are separated
+// asa02 (section 1.2): the values after the key, read left to right. Numbers are separated
 // by blanks or ':' (face lines read "0:  A: 2 B: 0 C: 3"); a quoted string is read
 // whole, spaces and all ("Bip01 L Thigh", "C:\maps\box.bmp"). A missing or
 // malformed value is an error at this line that names the key and the value.
@@ -38,7 +38,6 @@ public:
     int Int(const char* what);
     float Float(const char* what);
     std::string Quoted(const char* what);  // the text between the quotes
-    std::string Word(const char* what);    // a bare word (MATERIAL_SHADING Blinn)
     void Expect(std::string_view label);   // a fixed word, e.g. "A" before a face's first index
     bool AtEnd();                          // nothing but blanks left
 
@@ -52,9 +51,9 @@ private:
 
 class LineReader {
 public:
-    // Opens and reads the whole file. Throws InputError (line 0) when it cannot be
-    // opened, is a directory, is empty, or is not an ASE text file. Understands a
-    // UTF-8 byte-order mark and UTF-16 files (LE and BE, with their mark).
+    // Opens and reads the whole file (common/text_file.h: byte-order marks and
+    // UTF-16 are handled there). Throws InputError when it cannot be read, or its
+    // first line is not *3DSMAX_ASCIIEXPORT.
     explicit LineReader(std::string path);
 
     // The next line, trimmed; false at the end of the file. Keeps count of the
@@ -64,7 +63,7 @@ public:
     int Line() const { return line_; }            // number of the line last read, from 1
     const std::string& Path() const { return path_; }
     int Depth() const { return int(openBlocks_.size()); }  // blocks open after the last line
-    void Rewind();                                 // back to the first line
+    void Rewind();                                 // asa11: back to the first line
 
     // Throws InputError for the line last read: "PATH:LINE: error: WHAT".
     [[noreturn]] void Fail(const std::string& what) const;

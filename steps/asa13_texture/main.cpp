@@ -1,4 +1,4 @@
-// asa13_texture - lesson 2.3: materials, bitmaps, texture vertices and faces.
+// asa13_texture - section 1.7: materials, bitmaps, texture vertices and faces.
 //
 // The parser (ase_model.cpp) now reads the *MATERIAL_LIST (diffuse colour and
 // the *MAP_DIFFUSE *BITMAP), each object's *MATERIAL_REF, and the texture

@@ -1,17 +1,17 @@
-// asa22_tm_local - lesson 3.2: world and local matrices.
+// asa22_tm_local - section 2.1: world and local matrices.
 //
 // Nodes form a hierarchy: *NODE_PARENT names a node's parent, which may be a
 // geometry, a dummy (*HELPEROBJECT) or a camera. The parser (ase_model.cpp) keeps
 // every node, finds each parent by name, and computes the local matrix
 // local = inverse(parent's world) * world. The vertices move from world space
 // into their node's local space (v_local = inverse(world) * v_world), and the
-// model draws them with the world matrix: the picture must equal lesson 3.1's.
+// model draws them with the world matrix: the picture must equal asa21's.
 //
 //   asa22_tm_local [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--print-tm]
 #include <cstdio>
 #include <memory>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 #include "model.h"
 

@@ -1,4 +1,4 @@
-// asa23_scene - lesson 3.3: scene timing.
+// asa23_scene - section 2.2: scene timing.
 //
 // The *SCENE block says which frames the scene has (*SCENE_FIRSTFRAME,
 // *SCENE_LASTFRAME), how fast they play (*SCENE_FRAMESPEED, frames a second) and
@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 #include "model.h"
 
@@ -32,13 +32,13 @@ void PrintMatrices(const ase::AseFile& file) {
 
 // --print-scene: the scene's timing, and where --frame or --time falls in it.
 void PrintScene(const ase::AseScene& scene, const ase::ViewerOptions& options) {
-    double seconds = options.seconds ? *options.seconds
-                                     : options.frame ? (*options.frame - scene.firstFrame) / scene.frameSpeed : 0.0;
-    double tick = scene.TickAt(seconds);
+    const ase::Timeline times = scene.Times();
+    double seconds = options.seconds ? *options.seconds : options.frame ? times.SecondsAt(*options.frame) : 0.0;
+    double tick = times.TickAt(seconds);
     std::printf("frames %d to %d, %d frames a second, %d ticks a frame: %.4f seconds\n", scene.firstFrame,
                 scene.lastFrame, scene.frameSpeed, scene.ticksPerFrame,
-                double(scene.lastFrame - scene.firstFrame) / scene.frameSpeed);
-    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, tick / scene.ticksPerFrame, tick);
+                times.Length());
+    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, times.FrameAtTick(tick), tick);
 }
 
 class ModelViewer : public ase::Lesson {
@@ -60,9 +60,8 @@ public:
     void Init(ase::Context& context) override {
         model_ = ase::CreateModel(context.ModelPath());
         context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
-        // Lesson 3.3: the driver's clock runs over the scene's frames.
-        const ase::AseScene& scene = static_cast<const ase::AseModel&>(*model_).Scene();
-        context.SetTimeline(scene.firstFrame, scene.lastFrame, scene.frameSpeed);
+        // asa23 (section 2.2): the driver's clock runs over the scene's frames.
+        context.SetTimeline(model_->SceneTimeline());
     }
 
     // --- FrameMove and Render: passed on to the model --------------------------

@@ -1,4 +1,4 @@
-// model.h - lesson 1.6: the model interface.
+// model.h - asa06 (section 1.5): the model interface.
 //
 // The test driver should not care what kind of model it shows. Every model offers
 // the same four operations, and one creation function makes the model for a
@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "common/renderer.h"
+#include "common/timeline.h"
 
 namespace ase {
 
@@ -25,6 +26,8 @@ public:
 
     virtual glm::vec3 BoundsMin() const = 0;  // the box the camera frames
     virtual glm::vec3 BoundsMax() const = 0;
+    // asa23: the scene's frames and their rate, for the driver's clock.
+    virtual Timeline SceneTimeline() const = 0;
 };
 
 // The creation function: makes the model for an .ASE file and calls its Create.

@@ -1,10 +1,10 @@
-// asa24_track - lesson 3.4: position, rotation and scale tracks.
+// asa24_track - section 2.3: position, rotation and scale tracks.
 //
 // An animated node's *TM_ANIMATION holds up to three tracks of samples, each
-// stamped with a tick (lesson 3.3): *CONTROL_POS_SAMPLE (the position in the
+// stamped with a tick (asa23, section 2.2): *CONTROL_POS_SAMPLE (the position in the
 // parent), *CONTROL_ROT_SAMPLE (a rotation relative to the previous sample, which
 // the parser accumulates into a quaternion from identity) and *CONTROL_SCALE_SAMPLE.
-// A camera's second block belongs to its target. Nothing moves yet (lesson 3.5);
+// A camera's second block belongs to its target. Nothing moves yet (asa25, section 2.4);
 // --print-tracks summarises what was read.
 //
 //   asa24_track [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 #include "model.h"
 
@@ -32,13 +32,13 @@ void PrintMatrices(const ase::AseFile& file) {
 
 // --print-scene: the scene's timing, and where --frame or --time falls in it.
 void PrintScene(const ase::AseScene& scene, const ase::ViewerOptions& options) {
-    double seconds = options.seconds ? *options.seconds
-                                     : options.frame ? (*options.frame - scene.firstFrame) / scene.frameSpeed : 0.0;
-    double tick = scene.TickAt(seconds);
+    const ase::Timeline times = scene.Times();
+    double seconds = options.seconds ? *options.seconds : options.frame ? times.SecondsAt(*options.frame) : 0.0;
+    double tick = times.TickAt(seconds);
     std::printf("frames %d to %d, %d frames a second, %d ticks a frame: %.4f seconds\n", scene.firstFrame,
                 scene.lastFrame, scene.frameSpeed, scene.ticksPerFrame,
-                double(scene.lastFrame - scene.firstFrame) / scene.frameSpeed);
-    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, tick / scene.ticksPerFrame, tick);
+                times.Length());
+    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, times.FrameAtTick(tick), tick);
 }
 
 // --print-tracks: per animated node, what each track holds; the last rotation as
@@ -89,9 +89,8 @@ public:
     void Init(ase::Context& context) override {
         model_ = ase::CreateModel(context.ModelPath());
         context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
-        // Lesson 3.3: the driver's clock runs over the scene's frames.
-        const ase::AseScene& scene = static_cast<const ase::AseModel&>(*model_).Scene();
-        context.SetTimeline(scene.firstFrame, scene.lastFrame, scene.frameSpeed);
+        // asa23 (section 2.2): the driver's clock runs over the scene's frames.
+        context.SetTimeline(model_->SceneTimeline());
     }
 
     // --- FrameMove and Render: passed on to the model --------------------------

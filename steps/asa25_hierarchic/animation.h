@@ -1,9 +1,9 @@
-// animation.h - lesson 3.5: hierarchical animation.
+// animation.h - asa25 (section 2.4): hierarchical animation.
 //
 // At a tick, each node's local matrix is built from its tracks, scale first, then
 // rotation, then translation (the lesson's S * R * T with row vectors, T * R * S
 // with GLM's column vectors). A track holds its last sample until the next one
-// (no interpolation yet, lesson 3.6). A component without a track, or before its
+// (no interpolation yet, asa26 (section 2.5)). A component without a track, or before its
 // track's first sample, keeps the static local matrix's value. Then, parents
 // first, world = parent's world * local.
 #pragma once
@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "ase_model.h"
+#include "ase_data.h"
 
 namespace ase {
 
@@ -31,7 +31,7 @@ LocalParts RestOf(const AseNode& node);  // its static local matrix taken apart
 // The node's local matrix at `tick`.
 glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick);
 
-// Every node's world matrix at a tick. Nodes come parents first (lesson 3.2), so
+// Every node's world matrix at a tick. Nodes come parents first (asa22, section 2.1), so
 // one pass in file order is enough: no search by name, linear in the node count.
 class Animator {
 public:

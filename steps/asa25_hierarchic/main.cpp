@@ -1,4 +1,4 @@
-// asa25_hierarchic - lesson 3.5: hierarchical animation.
+// asa25_hierarchic - section 2.4: hierarchical animation.
 //
 // Each frame, FrameMove turns the time into a tick and poses every node
 // (animation.cpp): its local matrix from its tracks, scale then rotation then
@@ -9,13 +9,12 @@
 //
 //   asa25_hierarchic [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
 //                    [--frame N | --time SECONDS] [--check] [--print-world FRAME] [--print-...]
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "animation.h"
-#include "ase_model.h"
+#include "ase_data.h"
 #include "common/app.h"
 #include "common/options.h"
 #include "model.h"
@@ -36,13 +35,13 @@ void PrintMatrices(const ase::AseFile& file) {
 
 // --print-scene: the scene's timing, and where --frame or --time falls in it.
 void PrintScene(const ase::AseScene& scene, const ase::ViewerOptions& options) {
-    double seconds = options.seconds ? *options.seconds
-                                     : options.frame ? (*options.frame - scene.firstFrame) / scene.frameSpeed : 0.0;
-    double tick = scene.TickAt(seconds);
+    const ase::Timeline times = scene.Times();
+    double seconds = options.seconds ? *options.seconds : options.frame ? times.SecondsAt(*options.frame) : 0.0;
+    double tick = times.TickAt(seconds);
     std::printf("frames %d to %d, %d frames a second, %d ticks a frame: %.4f seconds\n", scene.firstFrame,
                 scene.lastFrame, scene.frameSpeed, scene.ticksPerFrame,
-                double(scene.lastFrame - scene.firstFrame) / scene.frameSpeed);
-    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, tick / scene.ticksPerFrame, tick);
+                times.Length());
+    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, times.FrameAtTick(tick), tick);
 }
 
 // --print-tracks: per animated node, what each track holds; the last rotation as
@@ -86,12 +85,10 @@ public:
             exitCode = ase::CheckAgainstFile(ase::LoadAseFile(context.ModelPath()), stdout);
             return true;
         } else if (context.HasOption("--print-world")) {
-            double frame = 0;
             std::string text = context.Option("--print-world");
-            auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), frame);
-            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(frame))
-                throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
-            ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), frame, stdout);
+            std::optional<double> frame = ase::ToNumber(text);
+            if (!frame) throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
+            ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), *frame, stdout);
         } else {
             return false;
         }
@@ -103,9 +100,8 @@ public:
     void Init(ase::Context& context) override {
         model_ = ase::CreateModel(context.ModelPath());
         context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
-        // Lesson 3.3: the driver's clock runs over the scene's frames.
-        const ase::AseScene& scene = static_cast<const ase::AseModel&>(*model_).Scene();
-        context.SetTimeline(scene.firstFrame, scene.lastFrame, scene.frameSpeed);
+        // asa23 (section 2.2): the driver's clock runs over the scene's frames.
+        context.SetTimeline(model_->SceneTimeline());
     }
 
     // --- FrameMove and Render: passed on to the model --------------------------

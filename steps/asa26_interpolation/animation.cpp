@@ -8,7 +8,7 @@
 namespace ase {
 namespace {
 
-// Lesson 3.6: the two keys around `tick` and how far it is from the first to the
+// asa26 (section 2.5): the two keys around `tick` and how far it is from the first to the
 // second (0 to 1). Before the first key: nullptr (the static value holds); after
 // the last: that key, held. The exporter samples every `step` ticks but leaves out
 // samples that did not change, so a gap longer than the step means the value was
@@ -110,7 +110,7 @@ void Animator::Evaluate(const AseFile& file, double tick) {
 
 int CheckAgainstFile(const AseFile& file, std::FILE* out) {
     constexpr double kTolerance = 2e-3;
-    const double tick = double(file.scene.firstFrame) * file.scene.ticksPerFrame;
+    const double tick = file.scene.Times().TickAtFrame(file.scene.firstFrame);
     Animator animator(file);
     animator.Evaluate(file, tick);
 
@@ -163,7 +163,7 @@ int CheckAgainstFile(const AseFile& file, std::FILE* out) {
 
 void PrintWorlds(const AseFile& file, double frame, std::FILE* out) {
     Animator animator(file);
-    animator.Evaluate(file, frame * file.scene.ticksPerFrame);
+    animator.Evaluate(file, file.scene.Times().TickAtFrame(frame));
     for (size_t i = 0; i < file.nodes.size(); ++i) {
         std::fprintf(out, "%s", file.nodes[i].name.c_str());
         const glm::mat4& m = animator.Worlds()[i];

@@ -1,8 +1,8 @@
-// animation.h - lessons 3.5 and 3.6: hierarchical animation, interpolated.
+// animation.h - asa25 and asa26 (sections 2.4 and 2.5): hierarchical animation, interpolated.
 //
 // At a tick, each node's local matrix is built from its tracks, scale first, then
 // rotation, then translation (the lesson's S * R * T with row vectors, T * R * S
-// with GLM's column vectors). Lesson 3.6: between two samples, positions and
+// with GLM's column vectors). asa26 (section 2.5): between two samples, positions and
 // scales are interpolated linearly and rotations by quaternion slerp along the
 // shorter arc; after the last sample it holds. A component without a track, or
 // before its track's first sample, keeps the static local matrix's value. Then,
@@ -15,7 +15,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "ase_model.h"
+#include "ase_data.h"
 
 namespace ase {
 
@@ -26,7 +26,7 @@ struct LocalParts {
     glm::vec3 position{0.0f};
     glm::quat rotation{1, 0, 0, 0};
     glm::vec3 scale{1.0f};
-    // Lesson 3.6: each track's sampling step in ticks (its shortest gap), worked
+    // asa26 (section 2.5): each track's sampling step in ticks (its shortest gap), worked
     // out once: a longer gap is a held value.
     int positionStep = 1, rotationStep = 1, scaleStep = 1;
 };
@@ -35,7 +35,7 @@ LocalParts RestOf(const AseNode& node);  // its static local matrix taken apart
 // The node's local matrix at `tick`.
 glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick);
 
-// Every node's world matrix at a tick. Nodes come parents first (lesson 3.2), so
+// Every node's world matrix at a tick. Nodes come parents first (asa22, section 2.1), so
 // one pass in file order is enough: no search by name, linear in the node count.
 class Animator {
 public:

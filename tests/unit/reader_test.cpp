@@ -112,6 +112,7 @@ TEST(LineReader, FindsTruncatedFilesAndStrayBraces) {
     EXPECT_EQ(ErrorOf([&] { ReadAll(stray); }), "2: '}' closes no open block");
 }
 
+#if ASE_STEP_NUMBER >= 11  // Rewind is asa11's: the second pass over the file
 TEST(LineReader, RewindsToTheFirstLine) {
     ase::LineReader reader(WriteFile("rewind.ASE", kHeader + "*A {\n}\n"));
     std::string first = ReadAll(reader);
@@ -119,6 +120,7 @@ TEST(LineReader, RewindsToTheFirstLine) {
     EXPECT_EQ(reader.Line(), 0);
     EXPECT_EQ(ReadAll(reader), first);
 }
+#endif
 
 #if ASE_STEP_NUMBER >= 2
 TEST(KeyIs, ComparesTheWholeFirstWordWithoutCase) {

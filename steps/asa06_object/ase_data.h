@@ -1,4 +1,4 @@
-// ase_model.h - lesson 1.3: data structures for geometry.
+// ase_data.h - asa03 (section 1.3): data structures for geometry.
 //
 // A *GEOMOBJECT's *MESH holds a vertex list and a face list. Their sizes come
 // first (*MESH_NUMVERTEX, *MESH_NUMFACES), so the lesson allocates the arrays
@@ -10,6 +10,8 @@
 
 namespace ase {
 
+// Positions are stored in the viewer's Y-up space: the parser reads Max's x, y, z
+// as x, z, y (asa05, section 1.4).
 struct AseVertex {
     float x, y, z;
 };

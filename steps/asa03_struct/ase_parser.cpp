@@ -1,0 +1,58 @@
+// ase_parser.cpp - asa03 (section 1.3): the parser's frame: the file's top-level blocks, read
+// one after the other, and the helpers every block reader uses.
+#include "ase_parser.h"
+
+#include <cstdint>
+#include <filesystem>
+
+namespace ase {
+
+// Reads the next line of the block whose '{' made the reader's depth `depth`;
+// false once the block's closing "}" has been read.
+bool NextInBlock(LineReader& reader, int depth, std::string& line) {
+    return reader.ReadLine(line) && reader.Depth() >= depth;
+}
+
+// The line just read opened a block nobody here reads: skip to its "}".
+void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
+    if (line.empty() || line.back() != '{') return;
+    int depth = reader.Depth();
+    std::string inner;
+    while (NextInBlock(reader, depth, inner)) {
+    }
+}
+
+// A count read from the file sizes an array: refuse one the file cannot hold
+// (every entry needs a line of at least a few bytes), so a broken count cannot
+// make us allocate gigabytes.
+int ReadCount(LineReader& reader, const std::string& line, const char* what, std::uintmax_t fileSize) {
+    ValueScanner values(reader, line);
+    int count = values.Int(what);
+    if (count < 0) reader.Fail(std::string(KeyOf(line)) + " " + std::to_string(count) + " is negative");
+    if (std::uintmax_t(count) > fileSize / 8)
+        reader.Fail(std::string(KeyOf(line)) + " " + std::to_string(count) + " is more than a file of " +
+                    std::to_string(fileSize) + " bytes can hold");
+    return count;
+}
+
+AseParser::AseParser(const std::string& path) : reader_(path) {
+    std::error_code ec;
+    fileSize_ = std::filesystem::file_size(path, ec);
+}
+
+AseMesh AseParser::Parse() {
+    AseMesh mesh;
+    std::string line;
+    while (reader_.ReadLine(line)) {
+        if (KeyIs(line, "*GEOMOBJECT")) {
+            ReadGeomObject(mesh);
+            return mesh;
+        }
+        SkipBlockIfOpened(reader_, line);
+    }
+    reader_.Fail("the file has no *GEOMOBJECT");
+}
+
+AseMesh LoadAseMesh(const std::string& path) { return AseParser(path).Parse(); }
+
+}  // namespace ase

@@ -1,0 +1,36 @@
+// ase_parser.h - asa03 (section 1.3): the parser, one reader of a block a method. Each
+// lesson that reads a new block adds its methods here and a file that defines them.
+// Internal to the step: the rest of the program calls LoadAse... (ase_data.h).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "ase_data.h"
+#include "ase_reader.h"
+
+namespace ase {
+
+// Block helpers (ase_parser.cpp).
+bool NextInBlock(LineReader& reader, int depth, std::string& line);
+void SkipBlockIfOpened(LineReader& reader, const std::string& line);
+int ReadCount(LineReader& reader, const std::string& line, const char* what, std::uintmax_t fileSize);
+
+class AseParser {
+public:
+    explicit AseParser(const std::string& path);
+    AseMesh Parse();
+
+private:
+    // ase_mesh.cpp (asa03)
+    void ReadGeomObject(AseMesh& mesh);
+    void ReadMesh(AseMesh& mesh);
+    void ReadVertexList(AseMesh& mesh, int count);
+    void ReadFaceList(AseMesh& mesh, int count, int numVertex);
+    int VertexIndex(ValueScanner& values, const char* corner, int face, int numVertex);
+
+    LineReader reader_;
+    std::uintmax_t fileSize_ = 0;
+};
+
+}  // namespace ase

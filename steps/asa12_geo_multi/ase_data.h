@@ -1,0 +1,39 @@
+// ase_data.h - asa03 (section 1.3): data structures for geometry.
+//
+// A *GEOMOBJECT's *MESH holds a vertex list and a face list. Their sizes come
+// first (*MESH_NUMVERTEX, *MESH_NUMFACES), so the lesson allocates the arrays
+// from the counts and then fills them from *MESH_VERTEX_LIST and *MESH_FACE_LIST.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ase {
+
+// Positions are stored in the viewer's Y-up space: the parser reads Max's x, y, z
+// as x, z, y (asa05, section 1.4).
+struct AseVertex {
+    float x, y, z;
+};
+
+struct AseFace {
+    int a, b, c;  // indices into the vertex list
+};
+
+struct AseMesh {
+    std::string nodeName;            // *NODE_NAME of the GEOMOBJECT
+    bool hasWireColor = false;       // asa12 (section 1.6): Max's object colour, *WIREFRAME_COLOR r g b
+    float wireColor[3] = {0, 0, 0};
+    std::vector<AseVertex> vertices;  // *MESH_NUMVERTEX of them
+    std::vector<AseFace> faces;       // *MESH_NUMFACES of them
+};
+
+// asa11 (section 1.6): a file holds any number of *GEOMOBJECTs, one AseMesh each.
+struct AseFile {
+    std::vector<AseMesh> geometries;
+};
+
+// Reads every *GEOMOBJECT of the file. Throws InputError on bad input.
+AseFile LoadAseFile(const std::string& path);
+
+}  // namespace ase

@@ -1,0 +1,77 @@
+// ase_data.h - asa03 (section 1.3): data structures for geometry.
+//
+// A *GEOMOBJECT's *MESH holds a vertex list and a face list. Their sizes come
+// first (*MESH_NUMVERTEX, *MESH_NUMFACES), so the lesson allocates the arrays
+// from the counts and then fills them from *MESH_VERTEX_LIST and *MESH_FACE_LIST.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace ase {
+
+// Positions are stored in the viewer's Y-up space: the parser reads Max's x, y, z
+// as x, z, y (asa05, section 1.4).
+struct AseVertex {
+    float x, y, z;
+};
+
+struct AseFace {
+    int a, b, c;  // indices into the vertex list
+};
+
+// asa13 (section 1.7): a texture vertex, stored as Direct3D wants it: u, 1 - v.
+struct AseTexVertex {
+    float u, v;
+};
+
+struct AseMesh {
+    std::string nodeName;            // *NODE_NAME of the GEOMOBJECT
+    bool hasWireColor = false;       // asa12 (section 1.6): Max's object colour, *WIREFRAME_COLOR r g b
+    float wireColor[3] = {0, 0, 0};
+    std::vector<AseVertex> vertices;  // *MESH_NUMVERTEX of them
+    std::vector<AseFace> faces;       // *MESH_NUMFACES of them
+    // asa13 (section 1.7): texture coordinates. T-face i gives, for face i's corners, the
+    // texture vertices to use (read a, c, b like the faces).
+    std::vector<AseTexVertex> tvertices;  // *MESH_NUMTVERTEX of them
+    std::vector<AseFace> tfaces;          // *MESH_NUMTVFACES of them (as many as faces)
+    int materialRef = -1;                 // *MATERIAL_REF: index into AseFile::materials, -1 for none
+    int node = -1;                        // asa22 (section 2.1): this GEOMOBJECT's node in AseFile::nodes
+};
+
+// asa22 (section 2.1): a node of the scene's hierarchy. Every object is one: a *GEOMOBJECT,
+// a *HELPEROBJECT (dummy, bone), a *CAMERAOBJECT or *LIGHTOBJECT (whose second
+// *NODE_TM is a node of its own, its target "<name>.Target").
+struct AseNode {
+    std::string name;          // *NODE_NAME
+    std::string kind;          // "GEOMOBJECT", "HELPEROBJECT", ... ("TARGET" for a camera's or light's target)
+    std::string parentName;    // *NODE_PARENT, "" for none
+    int parent = -1;           // index of the parent node, -1 at the root
+    int line = 0;              // where the node's block starts, for messages
+    // asa21 (section 2.1): the node's matrix (*NODE_TM), converted to Direct3D's axes: its world matrix.
+    glm::mat4 tmWorld{1.0f};
+    // asa22 (section 2.1): the matrix relative to the parent: inverse(parent's world) * world.
+    glm::mat4 tmLocal{1.0f};
+};
+
+// asa13 (section 1.7): a *MATERIAL of the *MATERIAL_LIST.
+struct AseMaterial {
+    float diffuse[3] = {0.8f, 0.8f, 0.8f};  // *MATERIAL_DIFFUSE r g b
+    std::string bitmap;                    // *MAP_DIFFUSE's *BITMAP path, as written ("" for none)
+    int bitmapLine = 0;                    // where it was written, for the warning when it is missing
+    std::vector<AseMaterial> submaterials; // *SUBMATERIAL blocks of a Multi/Sub-Object material
+};
+
+// asa11 (section 1.6): a file holds any number of *GEOMOBJECTs, one AseMesh each.
+struct AseFile {
+    std::vector<AseMaterial> materials;  // asa13 (section 1.7)
+    std::vector<AseMesh> geometries;     // asa22 (section 2.1): vertices in their node's local space
+    std::vector<AseNode> nodes;          // asa22 (section 2.1): in file order, so parents come first
+};
+
+// Reads every *GEOMOBJECT of the file. Throws InputError on bad input.
+AseFile LoadAseFile(const std::string& path);
+
+}  // namespace ase
