@@ -34,7 +34,7 @@ enable_testing()
 add_subdirectory(common)
 
 # add_step(NAME [TEXT]): one lesson step = one executable built from steps/NAME/*.cpp.
-# TEXT steps (asa01-asa03) print text and need no OpenGL.
+# TEXT steps print text and need no OpenGL.
 set(ASE_STEPS "" CACHE INTERNAL "")
 # The lesson's code (every .cpp but main.cpp) is compiled once, into NAME_lesson,
 # which the step and its unit tests share.
@@ -57,21 +57,23 @@ function(add_step name)
   set(ASE_STEPS ${ASE_STEPS} ${name} CACHE INTERNAL "")
 endfunction()
 
-add_step(asa01_text_read TEXT)
-add_step(asa02_text_parse TEXT)
-add_step(asa03_struct TEXT)
-add_step(asa04_viewer_basic)
-add_step(asa05_viewer_pyramid)
-add_step(asa06_object)
-add_step(asa11_geo_single)
-add_step(asa12_geo_multi)
-add_step(asa13_texture)
-add_step(asa21_tm)
-add_step(asa22_tm_local)
-add_step(asa23_scene)
-add_step(asa24_track)
-add_step(asa25_hierarchic)
-add_step(asa26_interpolation)
+# The steps are the folders steps/asa*/, in name order (the last one is the newest):
+# adding a lesson means adding its folder, nothing here. A step whose main.cpp
+# includes "common/app.h" runs in the viewer framework; any other is a text step.
+file(GLOB step_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/steps/asa*)
+list(SORT step_dirs)
+foreach(dir IN LISTS step_dirs)
+  if(NOT IS_DIRECTORY ${dir} OR NOT EXISTS ${dir}/main.cpp)
+    continue()
+  endif()
+  get_filename_component(name ${dir} NAME)
+  file(STRINGS ${dir}/main.cpp viewer REGEX "^[ \t]*#[ \t]*include[ \t]*\"common/app\\.h\"")
+  if(viewer)
+    add_step(${name})
+  else()
+    add_step(${name} TEXT)
+  endif()
+endforeach()
 
 # `cmake --build build --target steps` builds every lesson and nothing else.
 add_custom_target(steps DEPENDS ${ASE_STEPS})

@@ -3,6 +3,8 @@
 # Make the change in steps/STEP/ (uncommitted), then run this: it takes that change
 # (git diff of steps/STEP/) and patches the same files of every later step that
 # copied them. A step where the patch does not apply is named; fix it by hand.
+# The step's README.md and tests.cmake are its own (not copied from step to step),
+# so a change to them is never carried.
 # Carry one fix at a time and commit it before the next: the diff of a later step
 # would otherwise hold the earlier carried fix too.
 #   bash docs/carry-forward.sh asa02
@@ -10,8 +12,8 @@ set -eu
 cd "$(dirname "$0")/.."
 [ $# -eq 1 ] || { echo "usage: $0 STEP" >&2; exit 2; }
 from=$(basename "$(ls -d steps/"$1"*/ | head -1)")
-change=$(git diff --relative="steps/$from/" -- "steps/$from/")
-[ -n "$change" ] || { echo "no uncommitted change in steps/$from/" >&2; exit 2; }
+change=$(git diff --relative="steps/$from/" -- "steps/$from/" ":(exclude)steps/$from/README.md" ":(exclude)steps/$from/tests.cmake")
+[ -n "$change" ] || { echo "no uncommitted change in steps/$from/ (README.md and tests.cmake are not carried)" >&2; exit 2; }
 status=0
 for dir in $(ls -d steps/asa*/ | sort); do
   step=$(basename "$dir")

@@ -4,6 +4,8 @@
 #   2. the whole test suite (ctest, default preset)
 #   3. one headless render of each viewer step: process wall time, median of 5 runs
 # Targets on the 2-core reference machine: build < 3 min, tests < 60 s, render < 0.5 s.
+# Then, when the corpus of real exports is there (docs/corpus.md): asa13's load of two
+# large files against assimp, and the newest step playing a long animation.
 set -eu
 cd "$(dirname "$0")/.."
 bash .ci/install-deps
@@ -41,7 +43,10 @@ done
 # asa13: loading a large real export (parse, textures, GL context, GPU upload, one
 # 64x64 frame) against assimp's importer on the same file, in the same run: wall
 # time and peak memory of each process. Most of ours is Mesa's llvmpipe starting.
-corpus=../shared/corpus
+# The corpus the build was configured with (ASE_CORPUS_DIR, docs/corpus.md).
+corpus=$(sed -n 's/^ASE_CORPUS_DIR:PATH=//p' build/CMakeCache.txt)
+corpus=${corpus:-../shared/corpus}
+newest=$(ls -d steps/asa*/ | sort | tail -1 | xargs basename)
 measure() {  # prints "SECONDS KILOBYTES" for a command: median time of $runs, the peak memory of the last
   local times=() peak=0
   for _ in $(seq $runs); do
@@ -51,7 +56,9 @@ measure() {  # prints "SECONDS KILOBYTES" for a command: median time of $runs, t
   done
   echo "$(printf '%s\n' "${times[@]}" | median) $peak"
 }
-if [ -d "$corpus" ]; then
+if [ ! -f "$corpus/MANIFEST.md" ]; then
+  printf '\n(no corpus at %s: the corpus measurements are left out; set ASE_CORPUS_DIR and re-run cmake)\n' "$corpus"
+else
   printf '\n%-44s %10s %10s %12s %12s\n' "asa13 load vs assimp info" "asa13 s" "assimp s" "asa13 MB" "assimp MB"
   for file in "nlinelast/LastProject/ASE File/Map/Stage_Beta_Box.ASE" "tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase"; do
     read -r ours_s ours_kb < <(measure build/bin/asa13_texture "$corpus/$file" --headless --size 64x64 --screenshot "$scratch/load.png")
@@ -65,10 +72,10 @@ if [ -d "$corpus" ]; then
       "  parse only" "$parse_s" "" "$(awk -v k="$parse_kb" 'BEGIN { print k / 1024 }')"
   done
 
-  # asa26: the whole MotionCaptureROM animation (1358 frames, 31 nodes) headless at 640x480.
+  # The newest step: the whole MotionCaptureROM animation (1358 frames, 31 nodes) headless at 640x480.
   printf '\n'
-  build/bin/asa26_interpolation "$corpus/assimp/test/models/ASE/MotionCaptureROM.ase" --bench 1358 --size 640x480 \
-    --screenshot "$scratch/bench.png" | grep "frames a second" | sed 's/^/asa26 MotionCaptureROM: /'
+  "build/bin/$newest" "$corpus/assimp/test/models/ASE/MotionCaptureROM.ase" --bench 1358 --size 640x480 \
+    --screenshot "$scratch/bench.png" | grep "frames a second" | sed "s/^/$newest MotionCaptureROM: /"
 fi
 
 # The animation update alone on synthetic hierarchies (linear in the node count).

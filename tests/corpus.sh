@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tests/corpus.sh STEP_EXE CORPUS_DIR OUT_DIR
-# Every ASE file of the shared corpus (real exports by other people, ../shared/corpus)
+# Every ASE file of the corpus (real exports by other people, docs/corpus.md)
 # must load and render headless: exit 0, and nothing on stderr but warnings (a
 # texture that is not there). The known exceptions are listed below, with why.
 set -u

@@ -1,7 +1,7 @@
 // tests/image_compare - the snapshot comparison as a command (common/image.h does the work).
 //
 //   image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact]
-//       Prints the figures of CONVENTIONS.md section 4 and PASS or FAIL; exit 0 on PASS.
+//       Prints the figures of the snapshot rule (docs/testing.md) and PASS or FAIL; exit 0 on PASS.
 //       --exact: any differing pixel fails (the determinism test).
 //   image_compare --paint IN.png OUT.png
 //       Writes IN with a block painted over its middle: a deliberately wrong golden.

@@ -34,7 +34,7 @@ sign_sensitive=(
   "$corpus/assimp/test/models/ASE/RotatingCube.ASE"
   "$models/asa00_robot_arm.ASE"
 )
-# Known exceptions: none. (CONVENTIONS.md warns of a biped footsteps node whose
+# Known exceptions: none. (docs/exporter.md warns of a biped footsteps node whose
 # first position sample disagrees with its NODE_TM; in MotionCaptureROM,
 # "Bip01 Schritte" is off by less than the tolerance, so it passes.)
 failures=0

@@ -6,7 +6,8 @@
 # text:   the step writes its output with --out; it must equal GOLDEN byte for byte.
 # stdout: what the step prints (a --print-... option) must equal GOLDEN byte for byte.
 # image: the step renders headless at 480x360; compared by image_compare (beside
-#        this script's build output, $IMAGE_COMPARE) under CONVENTIONS.md's tolerance.
+#        this script's build output, $IMAGE_COMPARE) under the snapshot tolerance of
+#        docs/testing.md (at most 0.1 % of the pixels over 4/255).
 # On failure: actual, expected and diff land in OUT_DIR, and their paths are printed.
 # Goldens are rewritten only with ASE_UPDATE_GOLDENS=1; a missing golden fails.
 set -u
