@@ -190,3 +190,40 @@ add_test(NAME harness.window_xvfb
 # Every step folder has its target, README, docs page and golden.
 add_test(NAME harness.steps_complete
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/steps_complete.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+
+# ---------------------------------------------------------------------------
+# Issue 8 (the course as its reader meets it): the original's slips and summary
+# points shown by tests, and the docs' quotes kept true. One block, kept apart.
+# ---------------------------------------------------------------------------
+# Section 1.1: the last line is read once, and a lone "}" is a line (the original's
+# feof loop reads the last line twice, its iLen < 3 test drops the "}" lines).
+add_snapshot(asa01_text_read no_final_newline ${CMAKE_SOURCE_DIR}/tests/data/pyramid_no_final_newline.ASE)
+# Section 2.1: the original's worked *NODE_TM example, converted (its printed digits are garbled).
+add_printed(asa21_tm print_tm_original_example --print-tm ${CMAKE_SOURCE_DIR}/tests/data/original_node_tm.ASE)
+# Summary point 7: render vertices from the k-th face and T-face; the split count printed
+# (the line naming where the bitmap was found is left out: it holds this machine's path).
+set(without_bitmap_line [=[set -o pipefail && "$0" --load-only "$1" | grep -v '^bitmap ']=])
+foreach(pair IN ITEMS "splits_textured|${CMAKE_SOURCE_DIR}/models/asa00_textured.ASE"
+                      "splits_multi_cameras|${CORPUS}/BG_DX/data/model/MultiCameras.ase")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 model)
+  add_test(NAME asa13_texture.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh stdout bash ${GOLDEN_DIR}/asa13_texture/${name}.txt
+                   ${OUT_DIR}/asa13_texture -c ${without_bitmap_line} $<TARGET_FILE:asa13_texture> ${model})
+  set_tests_properties(asa13_texture.${name} PROPERTIES LABELS "snapshot")
+endforeach()
+# Summary point 5: positions <= texture vertices, counted over the corpus and our models.
+add_test(NAME corpus.positions_vs_texture_vertices
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh stdout python3
+                 ${GOLDEN_DIR}/corpus/positions_vs_texture_vertices.txt ${OUT_DIR}/corpus
+                 ${CMAKE_CURRENT_SOURCE_DIR}/texture_vertex_count.py ${ASE_CORPUS_DIR} ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(corpus.positions_vs_texture_vertices PROPERTIES LABELS "corpus")
+# The robot arm plays without a jump in asa26 (steps of 0.1 frame).
+add_test(NAME asa26_interpolation.arm_continuity
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/continuity.py $<TARGET_FILE:asa26_interpolation>
+                 ${CMAKE_SOURCE_DIR}/models/asa00_robot_arm.ASE)
+# Every program output quoted in docs/ and the READMEs is what the program prints.
+add_test(NAME harness.docs_snippets
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippets.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
+                 ${ASE_CORPUS_DIR})

@@ -1,5 +1,5 @@
 // tests/bench_animation - the time per frame of the animation update alone
-// (lesson 3.6's Animator::Evaluate) on synthetic hierarchies of 1,000 to 100,000
+// (asa26's Animator::Evaluate) on synthetic hierarchies of 1,000 to 100,000
 // nodes. The update must be linear in the node count: the time per node stays flat.
 // Prints figures; it is a benchmark, not a test.
 #include <chrono>

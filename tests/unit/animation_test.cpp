@@ -1,4 +1,4 @@
-// tests/unit/animation_test.cpp - lessons 3.5 and 3.6 on hand-made nodes: the
+// tests/unit/animation_test.cpp - asa25 and asa26 (sections 2.4 and 2.5) on hand-made nodes: the
 // track fallbacks, hold or interpolation, the shorter arc, the mirror, the hierarchy.
 // Compiled against each step from asa25 on (ASE_STEP_NUMBER says which).
 #include <gtest/gtest.h>
@@ -62,6 +62,15 @@ TEST(Animation, WorldIsParentWorldTimesLocalParentsFirst) {
     EXPECT_NEAR(childX.z, -1, 1e-5);       // and keeps its own turn
 }
 
+// Section 2.4 of the original finds no pair of keys after the last one and falls
+// to the identity; the last sample must hold to the end of the scene.
+TEST(Animation, TheLastSampleHoldsToTheEnd) {
+    ase::AseNode node = TurningNode(0, 90);
+    EXPECT_NEAR(XAxisAt(node, 800).z, -1, 1e-5);
+    EXPECT_NEAR(XAxisAt(node, 5000).z, -1, 1e-5);   // long after the last sample
+    EXPECT_NEAR(XAxisAt(node, 5000).x, 0, 1e-5);
+}
+
 #if ASE_STEP_NUMBER == 25
 TEST(Animation, HoldsTheLastSampleUntilTheNext) {
     ase::AseNode node = TurningNode(0, 90);
@@ -74,6 +83,27 @@ TEST(Animation, InterpolatesRotationsBySlerp) {
     glm::vec3 x = XAxisAt(node, 400);  // half-way: 45 degrees
     EXPECT_NEAR(x.x, std::cos(kPi / 4), 1e-5);
     EXPECT_NEAR(x.z, -std::sin(kPi / 4), 1e-5);
+}
+
+// Section 2.5's worked example: samples at 0.5 and 1.5 seconds (ticks 2400 and
+// 7200 at 30 frames a second), the time 1.25 s (tick 6000): the weight is
+// (1.25 - 0.5) / (1.5 - 0.5) = 0.75, measured from the earlier sample. (The
+// section's formula puts (earlier - later) below the line, which gives -0.75.)
+TEST(Animation, TheWeightIsMeasuredFromTheEarlierSample) {
+    ase::AseNode node;
+    node.track.position = {{2400, glm::vec3(0)}, {7200, glm::vec3(4, 0, 0)}};
+    node.tmLocal = glm::mat4(1.0f);
+    EXPECT_NEAR(ase::LocalAt(node, ase::RestOf(node), 6000)[3].x, 3.0, 1e-5);  // 0.75 of the way
+}
+
+// Section 2.5's shortcut q1 + w (q2 - q1) is not a unit quaternion between the
+// samples, and its matrix is no rotation; the port's blend stays a rotation.
+TEST(Animation, ABlendedRotationIsStillARotation) {
+    ase::AseNode node = TurningNode(0, 120);
+    glm::mat4 m = ase::LocalAt(node, ase::RestOf(node), 400);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(glm::vec3(m[c])), 1.0f, 1e-5);
+    EXPECT_NEAR(glm::determinant(glm::mat3(m)), 1.0f, 1e-5);
+    EXPECT_NEAR(glm::vec3(m[0]).x, std::cos(glm::radians(60.0f)), 1e-5);  // half of 120 degrees
 }
 
 TEST(Animation, TakesTheShorterArc) {

@@ -1,4 +1,4 @@
-// tests/unit/geometry_count_test.cpp - lesson 2.1: the parser finds every *GEOMOBJECT,
+// tests/unit/geometry_count_test.cpp - asa11 (section 1.6): the parser finds every *GEOMOBJECT,
 // on the project's models and on real exports (compiled against each step from asa11 on).
 #include <gtest/gtest.h>
 

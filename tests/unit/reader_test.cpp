@@ -176,6 +176,14 @@ TEST_F(ValueScannerTest, ReadsQuotedStringsWithSpacesAndBackslashes) {
     EXPECT_EQ(empty.Quoted("name"), "");
 }
 
+// Section 1.2 of the original prints its quote test as 'W' == *p; the quote is '"',
+// and a W in a name is just a letter.
+TEST_F(ValueScannerTest, TheQuoteIsTheDoubleQuoteNotW) {
+    ase::ValueScanner name(reader_, "*NODE_NAME \"Wall West W01\"");
+    EXPECT_EQ(name.Quoted("name"), "Wall West W01");
+    EXPECT_TRUE(name.AtEnd());
+}
+
 TEST_F(ValueScannerTest, NamesTheKeyAndTheValueInItsErrors) {
     EXPECT_EQ(ErrorOf([&] { ase::ValueScanner v(reader_, "*MESH_VERTEX 0 abc"); v.Int("n"); v.Float("x"); }),
               "0: *MESH_VERTEX: expected a number for x, found 'abc'");
