@@ -21,7 +21,8 @@ For files with a hierarchy or *TM_ANIMATION (the robot arm) it also checks
   * the hierarchy: each *NODE_PARENT names an earlier node (parents first),
     a *HELPEROBJECT has its *HELPER_CLASS and a bounding box around its pivot;
   * the samples: ticks on frames of the scene and increasing, unit rotation
-    axes with angles in (0, pi], no position or scale sample that repeats the
+    axes with angles in [0, pi] (0 only for the first sample of a track
+    that starts after frame 0), no position or scale sample that repeats the
     previous one (the exporter leaves those out); it lists where tracks hold;
   * the two oracles of ../shared/CONVENTIONS.md section 3 at the first frame:
     the local matrix from the tracks equals inverse(parent NODE_TM) * NODE_TM,
@@ -511,8 +512,13 @@ def check_samples(report, name, animation, scene):
             report.require(not ticks or tick > ticks[-1], line, '"%s": ticks do not increase' % name)
             ticks.append(tick)
             if kind == "rot":
-                report.require(abs(length(v[1:4]) - 1.0) < 1e-3 and 0.0 < v[4] <= math.pi + 1e-4, line,
-                               '"%s": a rotation sample needs a unit axis and an angle in (0, pi]' % name)
+                # Angle 0 ("no turn yet") only as the first sample of a track that
+                # starts after frame 0: where a node held since frame 0 starts to turn.
+                starts_late = not ticks[:-1] and tick > first * tpf
+                report.require(abs(length(v[1:4]) - 1.0) < 1e-3 and
+                               (0.0 < v[4] or (v[4] == 0.0 and starts_late)) and v[4] <= math.pi + 1e-4, line,
+                               '"%s": a rotation sample needs a unit axis and an angle in (0, pi] '
+                               '(0 only to start a track after frame 0)' % name)
         if kind != "rot":
             # The exporter leaves out a sample equal to the previous one.
             for (_, a), (line, b) in zip(samples, samples[1:]):

@@ -1077,24 +1077,39 @@ def sample_rotation(rotation_at) -> List[Tuple[int, Vec3, float]]:
     form R_k = delta_k * R_(k-1)). The delta is written the way *TM_ROTAXIS /
     *TM_ROTANGLE state a rotation: axis negated, angle in [0, pi].
 
-    A held rotation gives no sample, nor does an identity at frame 0. The
-    delta is taken from the rotation a reader accumulates out of the printed
-    samples, so 4-decimal rounding does not add up over the animation (a
-    turn that comes back ends where it started).
+    A held rotation gives no sample, nor does an identity at frame 0. A track
+    that starts from the identity later, though, starts with a sample of no
+    turn (angle 0, about the axis of the turn to come, as Max writes a turn
+    too small for 4 decimals) at the last frame before the motion: from
+    there a reader that interpolates moves the node, where without it the
+    node would hold its static pose up to the first turned sample and then
+    jump to it.
+
+    The delta is taken from the rotation a reader accumulates out of the
+    printed samples, so 4-decimal rounding does not add up over the animation
+    (a turn that comes back ends where it started).
     """
     samples = []
     accumulated = IDENTITY  # what a reader has after the samples written so far
     previous = IDENTITY     # the true rotation at the previous sample
+    last_frame = None       # the previous sample frame looked at
     for frame in sample_frames():
         r = rotation_at(frame)
         if max(abs(r[i][j] - previous[i][j]) for i in range(3) for j in range(3)) < 1e-9:
+            last_frame = frame
             continue  # unchanged: Max leaves the sample out
+        start = last_frame if not samples and last_frame is not None and last_frame > 0 else None
+        last_frame = frame
         previous = r
         axis, angle = rotation_to_max_axis_angle(mat_mul(transpose(accumulated), r))
         if f4(angle) == "0.0000":
             continue
         axis = tuple(float(f4(x)) for x in axis)
         angle = float(f4(angle))
+        if start is not None:
+            # The first turn of a track that held the identity since frame 0:
+            # a sample of no turn where the motion starts (the static pose).
+            samples.append((start * TICKS_PER_FRAME, axis, 0.0))
         samples.append((frame * TICKS_PER_FRAME, axis, angle))
         accumulated = mat_mul(accumulated, rotation(axis, -math.degrees(angle)))
     return samples
@@ -1260,8 +1275,9 @@ def make_robot_arm():
       frames 85-100 the fingers let go (85-95), then everything holds
 
     Frame 0 is the export frame: the turntable, the shoulder and the elbow
-    are turned there (tick-0 rotation samples), the hand is not (its first
-    sample is at frame 25). The lamp is a sphere squashed to a dome (scale
+    are turned there (tick-0 rotation samples), the hand is not: its track
+    has no tick-0 sample, and its first sample, at frame 20 where it starts
+    to turn, is a turn of angle 0, its static pose, so nothing jumps. The lamp is a sphere squashed to a dome (scale
     1 1 0.6 at frame 0, in its NODE_TM too) and swells when it pulses.
     """
     paint, steel, dark, lamp = range(4)
