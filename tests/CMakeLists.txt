@@ -127,7 +127,7 @@ foreach(step IN LISTS ASE_STEPS)
   set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
 
   # Unit tests of the step's own copy of the lesson code: the text helpers, from
-  # lesson 2.1 on the geometry count, from lesson 3.5 on the animation maths.
+  # asa11 (section 1.6) on the geometry count, from asa25 (section 2.4) on the animation maths.
   set(unit_sources unit/reader_test.cpp)
   if(number GREATER_EQUAL 11)
     list(APPEND unit_sources unit/geometry_count_test.cpp)
@@ -152,7 +152,7 @@ foreach(step IN LISTS ASE_STEPS)
   endif()
 
   if(number GREATER_EQUAL 25)
-    # From lesson 3.5 on the animation plays: the --check oracles on every animated
+    # From asa25 (section 2.4) on the animation plays: the --check oracles on every animated
     # file of the corpus and on the robot arm (tests/oracle.sh).
     ase_test(NAME ${step}.oracles
              COMMAND bash ${TESTS_DIR}/oracle.sh $<TARGET_FILE:${step}> ${ASE_CORPUS_DIR}
@@ -203,3 +203,13 @@ set(ASE_MAX_FUNCTION_LINES 60 CACHE STRING "harness.lesson_sizes: the most lines
 ase_test(NAME harness.lesson_sizes
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/lesson_sizes.py ${CMAKE_SOURCE_DIR}
                  --max-file-lines ${ASE_MAX_LESSON_FILE_LINES} --max-function-lines ${ASE_MAX_FUNCTION_LINES})
+
+# The original's summary point 5, positions <= texture vertices, counted over the corpus and our models.
+ase_test(NAME corpus.positions_vs_texture_vertices
+         COMMAND bash ${TESTS_DIR}/snapshot.sh stdout python3
+                 ${GOLDEN_DIR}/corpus/positions_vs_texture_vertices.txt ${OUT_DIR}/corpus
+                 ${TESTS_DIR}/texture_vertex_count.py ${ASE_CORPUS_DIR} ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(corpus.positions_vs_texture_vertices PROPERTIES LABELS "corpus")
+# Every program output quoted in docs/ and the READMEs is what the program prints.
+ase_test(NAME harness.docs_snippets
+         COMMAND python3 ${TESTS_DIR}/docs_snippets.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin ${ASE_CORPUS_DIR})
