@@ -26,11 +26,18 @@ target_compile_definitions(ase_common_core PRIVATE ASE_MODELS_DIR="${ASE_MODELS_
 target_compile_options(ase_common_core PUBLIC ${ASE_WARNINGS})
 
 add_library(ase_common_viewer STATIC
-  app.cpp window.cpp headless.cpp camera.cpp grid.cpp
+  app.cpp window.cpp headless.cpp headless_egl.cpp camera.cpp grid.cpp
   shader.cpp renderer.cpp image.cpp texture.cpp)
 # OSMesa: its headers here, its library opened at run time (headless.cpp).
 find_library(ASE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
 get_filename_component(ASE_OSMESA_LIBRARY ${ASE_OSMESA_LIBRARY} REALPATH)
 target_include_directories(ase_common_viewer PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(ase_common_viewer PRIVATE ASE_OSMESA_LIBRARY="${ASE_OSMESA_LIBRARY}")
+# EGL, the second headless backend: its headers from pkg-config `egl` (Debian's
+# libegl-dev), its library opened at run time as well (headless_egl.cpp says why).
+pkg_check_modules(EGL REQUIRED egl)
+find_library(ASE_EGL_LIBRARY NAMES EGL HINTS ${EGL_LIBRARY_DIRS} REQUIRED)
+get_filename_component(ASE_EGL_LIBRARY ${ASE_EGL_LIBRARY} REALPATH)
+target_include_directories(ase_common_viewer PRIVATE ${EGL_INCLUDE_DIRS})
+target_compile_definitions(ase_common_viewer PRIVATE ASE_EGL_LIBRARY="${ASE_EGL_LIBRARY}")
 target_link_libraries(ase_common_viewer PUBLIC ase_common_core glad_gl glm::glm glfw PkgConfig::STB ${CMAKE_DL_LIBS})

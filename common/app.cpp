@@ -57,7 +57,7 @@ void Viewer::Render(int width, int height) {
     renderer_->EndScene();
 }
 
-Image Viewer::ReadFramebuffer(int width, int height) const {
+Image Viewer::ReadFramebuffer(int width, int height, bool topRowFirst) const {
     Image image;
     image.width = width;
     image.height = height;
@@ -67,7 +67,7 @@ Image Viewer::ReadFramebuffer(int width, int height) const {
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     // GL's rows start at the bottom; PNG rows start at the top.
     const size_t row = size_t(width) * 4;
-    for (int y = 0; y < height / 2; ++y)
+    for (int y = 0; !topRowFirst && y < height / 2; ++y)
         std::swap_ranges(image.rgba.begin() + long(y * row), image.rgba.begin() + long((y + 1) * row),
                          image.rgba.begin() + long((height - 1 - y) * row));
     for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
@@ -106,13 +106,17 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
     ViewerOptions options;
     try {
         options = ParseViewerOptions(argc, argv, step.options);
+        options.backend = ResolveHeadlessBackend(options.backend);
     } catch (const UsageError& e) {
         return ReportUsageError(step.name, e, ViewerUsage(step.name, step.options));
     }
     if (options.help) {
         std::printf("%s\n\n"
                     "  MODEL              an ASE file (default: %s in %s)\n"
-                    "  --headless         render offscreen with OSMesa, write a PNG, exit\n"
+                    "  --headless         render offscreen, write a PNG, exit\n"
+                    "  --backend NAME     the headless backend, implies --headless: osmesa, egl\n"
+                    "                     (Mesa's surfaceless EGL) or auto (the default: OSMesa when\n"
+                    "                     it works, else EGL; ASE_HEADLESS_BACKEND=NAME changes it)\n"
                     "  --screenshot FILE  render one frame to FILE (PNG) and exit\n"
                     "  --size WxH         frame size in pixels (default 800x600)\n"
                     "  --frame N          show the scene at frame N\n"

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string_view>
 
@@ -67,6 +68,13 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
         }
         if (a == "--help" || a == "-h") o.help = true;
         else if (a == "--headless") o.headless = true;
+        else if (a == "--backend") {
+            std::string_view name = args.Value(a);
+            std::optional<HeadlessBackend> backend = ParseHeadlessBackend(name);
+            if (!backend) throw UsageError("--backend wants osmesa, egl or auto, not '" + std::string(name) + "'");
+            o.backend = *backend;
+            o.headless = true;
+        }
         else if (a == "--load-only") o.loadOnly = true;
         else if (a == "--screenshot") {
             o.screenshot = std::string(args.Value(a));
@@ -86,6 +94,30 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
     return o;
 }
 
+std::optional<HeadlessBackend> ParseHeadlessBackend(std::string_view name) {
+    if (name == "osmesa") return HeadlessBackend::OsMesa;
+    if (name == "egl") return HeadlessBackend::Egl;
+    if (name == "auto") return HeadlessBackend::Auto;
+    return std::nullopt;
+}
+
+HeadlessBackend ResolveHeadlessBackend(HeadlessBackend given) {
+    if (given != HeadlessBackend::Unset) return given;
+    const char* value = std::getenv("ASE_HEADLESS_BACKEND");
+    if (value == nullptr || *value == '\0') return HeadlessBackend::Auto;
+    std::optional<HeadlessBackend> backend = ParseHeadlessBackend(value);
+    if (!backend) throw UsageError(std::string("ASE_HEADLESS_BACKEND wants osmesa, egl or auto, not '") + value + "'");
+    return *backend;
+}
+
+const char* HeadlessBackendName(HeadlessBackend backend) {
+    switch (backend) {
+    case HeadlessBackend::OsMesa: return "osmesa";
+    case HeadlessBackend::Egl: return "egl";
+    default: return "auto";
+    }
+}
+
 TextOptions ParseTextOptions(int argc, const char* const* argv) {
     TextOptions o;
     ArgCursor args(argc, argv);
@@ -99,7 +131,7 @@ TextOptions ParseTextOptions(int argc, const char* const* argv) {
 }
 
 std::string ViewerUsage(const std::string& step, const std::vector<StepOption>& stepOptions) {
-    std::string usage = "usage: " + step + " [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS]";
+    std::string usage = "usage: " + step + " [MODEL] [--headless] [--backend osmesa|egl] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS]";
     for (const StepOption& option : stepOptions)
         usage += " [" + option.flag + (option.valueName.empty() ? "" : " " + option.valueName) + "]";
     return usage + " [--help]";

@@ -1,7 +1,7 @@
 // common/options.h - the command line shared by every step.
 //
 // Viewer steps (asa04 on):
-//   STEP [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
+//   STEP [MODEL] [--headless] [--backend osmesa|egl] [--screenshot FILE.png] [--size WxH]
 //        [--frame N | --time SECONDS] [STEP OPTIONS] [--help]
 // and, for tests and benchmarks, --load-only and --bench N.
 // Text steps (asa01-asa03):
@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ase {
@@ -29,9 +30,14 @@ struct StepOption {
     std::string help;       // one line for --help
 };
 
+// The headless backend (common/headless.cpp): OSMesa, or EGL on Mesa's surfaceless
+// platform; Auto takes OSMesa when it works, else EGL.
+enum class HeadlessBackend { Unset, Auto, OsMesa, Egl };
+
 struct ViewerOptions {
     std::string model;       // as given; empty = the step's lesson model
     bool headless = false;   // --headless
+    HeadlessBackend backend = HeadlessBackend::Unset;  // --backend osmesa|egl|auto (implies --headless)
     std::string screenshot;  // --screenshot FILE.png: render one frame, save it, exit
     int width = 800;         // --size WxH
     int height = 600;
@@ -51,6 +57,13 @@ struct TextOptions {
 
 ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::vector<StepOption>& stepOptions = {});
 TextOptions ParseTextOptions(int argc, const char* const* argv);
+
+// "osmesa", "egl" or "auto"; nullopt for any other name.
+std::optional<HeadlessBackend> ParseHeadlessBackend(std::string_view name);
+// An Unset backend takes its value from the environment variable ASE_HEADLESS_BACKEND
+// (osmesa, egl or auto), else Auto. A bad value throws UsageError.
+HeadlessBackend ResolveHeadlessBackend(HeadlessBackend given);
+const char* HeadlessBackendName(HeadlessBackend backend);  // "osmesa", "egl", "auto"
 
 std::string ViewerUsage(const std::string& step, const std::vector<StepOption>& stepOptions = {});
 std::string TextUsage(const std::string& step);

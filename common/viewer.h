@@ -28,7 +28,9 @@ public:
 
     void FrameMove(double seconds);
     void Render(int width, int height);
-    Image ReadFramebuffer(int width, int height) const;
+    // The frame as an image, top row first. topRowFirst: the framebuffer already holds
+    // its rows top first (the EGL backend's, see headless_egl.cpp); GL's are bottom first.
+    Image ReadFramebuffer(int width, int height, bool topRowFirst = false) const;
 
     // The time the run starts at: --time, or --frame converted with the scene's frame rate.
     double StartSeconds() const;

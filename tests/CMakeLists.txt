@@ -190,3 +190,22 @@ add_test(NAME harness.window_xvfb
 # Every step folder has its target, README, docs page and golden.
 add_test(NAME harness.steps_complete
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/steps_complete.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+
+# The EGL headless backend (common/headless_egl.cpp), for Mesa without OSMesa: every
+# viewer step's default snapshot again, as test STEP.egl (labels snapshot and egl), run
+# with ASE_HEADLESS_BACKEND=egl against the same golden, which it never rewrites; and
+# the two backends against each other on asa05 and asa26 (tests/backends.sh).
+foreach(step IN LISTS ASE_STEPS)
+  get_target_property(kind ${step} ASE_STEP_KIND)
+  if(kind STREQUAL "viewer")
+    add_test(NAME ${step}.egl
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.sh image $<TARGET_FILE:${step}>
+                     ${GOLDEN_DIR}/${step}/default.png ${OUT_DIR}/egl/${step})
+    set_tests_properties(${step}.egl PROPERTIES LABELS "snapshot;egl"
+      ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_HEADLESS_BACKEND=egl;ASE_UPDATE_GOLDENS=0")
+  endif()
+endforeach()
+add_test(NAME harness.backends_agree
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/backends.sh $<TARGET_FILE:asa05_viewer_pyramid>
+                 $<TARGET_FILE:asa26_interpolation> $<TARGET_FILE:image_compare> ${OUT_DIR}/backends)
+set_tests_properties(harness.backends_agree PROPERTIES LABELS "egl")

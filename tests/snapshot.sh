@@ -7,6 +7,8 @@
 # stdout: what the step prints (a --print-... option) must equal GOLDEN byte for byte.
 # image: the step renders headless at 480x360; compared by image_compare (beside
 #        this script's build output, $IMAGE_COMPARE) under CONVENTIONS.md's tolerance.
+#        The headless backend is the step's default, or ASE_HEADLESS_BACKEND (osmesa,
+#        egl), which the step reads itself; the STEP.egl tests set it to egl.
 # On failure: actual, expected and diff land in OUT_DIR, and their paths are printed.
 # Goldens are rewritten only with ASE_UPDATE_GOLDENS=1; a missing golden fails.
 set -u
@@ -22,6 +24,7 @@ if [ "$kind" = text ]; then
 elif [ "$kind" = stdout ]; then
   "$exe" "$@" > "$actual" || { echo "FAIL: $exe exited with $?"; exit 1; }
 else
+  [ -n "${ASE_HEADLESS_BACKEND:-}" ] && echo "backend: $ASE_HEADLESS_BACKEND (ASE_HEADLESS_BACKEND)"
   "$exe" "$@" --headless --size 480x360 --screenshot "$actual" || { echo "FAIL: $exe exited with $?"; exit 1; }
 fi
 
