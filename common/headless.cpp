@@ -33,7 +33,7 @@ struct OsMesaApi {
             OsMesaApi a;
             void* library = dlopen(ASE_OSMESA_LIBRARY, RTLD_NOW | RTLD_LOCAL);
             if (library == nullptr) {
-                a.error = std::string("cannot open ") + ASE_OSMESA_LIBRARY + " (" + dlerror() + ")";
+                a.error = std::string("cannot open ") + dlerror();
                 return a;
             }
             a.createContext = reinterpret_cast<decltype(a.createContext)>(dlsym(library, "OSMesaCreateContextAttribs"));

@@ -108,7 +108,7 @@ private:
             std::string first = dlerror();
             library = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
             if (library == nullptr) {
-                a.error = "cannot open " + std::string(ASE_EGL_LIBRARY) + " (" + first + ") nor libEGL.so.1";
+                a.error = "cannot open " + first + ", nor libEGL.so.1";
                 return a;
             }
         }
