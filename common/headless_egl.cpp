@@ -217,7 +217,9 @@ public:
         if (renderbuffers_[0] != 0) glDeleteRenderbuffers(2, renderbuffers_);
         egl_.makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         egl_.destroyContext(display_, context_);
-        egl_.terminate(display_);
+        // No eglTerminate: it would unload Mesa's driver, and LeakSanitizer (the asan
+        // suite) could not name the module of the few bytes Mesa leaves allocated. The
+        // display lives until the process ends, as the opened libOSMesa does.
         egl_.releaseThread();
     }
 
