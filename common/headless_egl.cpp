@@ -16,7 +16,7 @@
 // rasteriser is the same, but the pictures are not: a pixel centre exactly on a
 // triangle's edge falls to the other side under the top-left rule, and the colours
 // interpolated across a triangle round differently in a few pixels (measured on
-// asa05: 22 pixels off by 1/255; on asa26's arm: 1 edge pixel). So this backend puts
+// asa05: 22 pixels off by 1/255; on asa26's arm at frame 50: 1 edge pixel). So this backend puts
 // the clip-space origin at the upper left (GL_ARB_clip_control, which llvmpipe has):
 // llvmpipe then draws the framebuffer object as it draws OSMesa's, to the bit, and
 // glReadPixels returns the rows top first. Without the extension the rows come
@@ -144,20 +144,25 @@ struct DisplayCandidate {
     std::string name;
 };
 
-// The displays to try, best first (see the top of this file).
-std::vector<DisplayCandidate> Displays(const EglApi& egl, std::string& why) {
+// The displays to try (see the top of this file): with `fallbacks` false the
+// surfaceless one, with `fallbacks` true the devices and the default display. When
+// there is none, `why` says so.
+std::vector<DisplayCandidate> Displays(const EglApi& egl, bool fallbacks, std::string& why) {
     std::vector<DisplayCandidate> displays;
     // NULL when the library lacks EGL_EXT_client_extensions; the checks below then fail.
     const char* client = egl.queryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     bool platforms = HasExtension(client, "EGL_EXT_platform_base") && egl.getPlatformDisplay != nullptr;
-    if (platforms && HasExtension(client, "EGL_MESA_platform_surfaceless")) {
+    if (!fallbacks) {
+        if (!platforms || !HasExtension(client, "EGL_MESA_platform_surfaceless")) {
+            why = "no EGL_MESA_platform_surfaceless";
+            return displays;
+        }
         EGLDisplay display = egl.getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (display != EGL_NO_DISPLAY)
             displays.push_back({display, "the surfaceless platform"});
         else
             why = "no surfaceless display (" + Hex(egl.getError()) + ")";
-    } else {
-        why = "no EGL_MESA_platform_surfaceless";
+        return displays;
     }
     if (platforms && HasExtension(client, "EGL_EXT_platform_device") && egl.queryDevices != nullptr) {
         EGLDeviceEXT devices[16];
@@ -180,7 +185,10 @@ std::vector<DisplayCandidate> Displays(const EglApi& egl, std::string& why) {
         }
     }
     EGLDisplay display = egl.getDisplay(EGL_DEFAULT_DISPLAY);
-    if (display != EGL_NO_DISPLAY) displays.push_back({display, "the default display"});
+    if (display != EGL_NO_DISPLAY)
+        displays.push_back({display, "the default display"});
+    else
+        why += std::string(why.empty() ? "" : ", ") + "no default display";
     return displays;
 }
 
@@ -192,11 +200,17 @@ public:
             return;
         }
         setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);  // llvmpipe, as the goldens (see the top)
+        // Surfaceless first; the others only when it is missing or fails.
         std::string reasons;
-        for (const DisplayCandidate& candidate : Displays(egl_, reasons)) {
-            std::string reason;
-            if (MakeCurrent(candidate.display, reason)) break;
-            reasons += (reasons.empty() ? "" : ", ") + candidate.name + ": " + reason;
+        for (bool fallbacks : {false, true}) {
+            std::string none;
+            for (const DisplayCandidate& candidate : Displays(egl_, fallbacks, none)) {
+                std::string reason;
+                if (MakeCurrent(candidate.display, reason)) break;
+                reasons += (reasons.empty() ? "" : ", ") + candidate.name + ": " + reason;
+            }
+            if (!none.empty()) reasons += (reasons.empty() ? "" : ", ") + none;
+            if (context_ != EGL_NO_CONTEXT) break;
         }
         if (context_ == EGL_NO_CONTEXT) {
             why = reasons.empty() ? "no EGL display" : reasons;
