@@ -213,3 +213,22 @@ set_tests_properties(corpus.positions_vs_texture_vertices PROPERTIES LABELS "cor
 # Every program output quoted in docs/ and the READMEs is what the program prints.
 ase_test(NAME harness.docs_snippets
          COMMAND python3 ${TESTS_DIR}/docs_snippets.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin ${ASE_CORPUS_DIR})
+
+# The EGL headless backend (common/headless_egl.cpp), for Mesa without OSMesa: every
+# viewer step's default snapshot again, as test STEP.egl (labels snapshot and egl), run
+# with ASE_HEADLESS_BACKEND=egl against the same golden, which it never rewrites; and
+# the two backends against each other on asa05 and asa26 (tests/backends.sh).
+foreach(step IN LISTS ASE_STEPS)
+  get_target_property(kind ${step} ASE_STEP_KIND)
+  if(kind STREQUAL "viewer")
+    ase_test(NAME ${step}.egl
+             COMMAND bash ${TESTS_DIR}/snapshot.sh image $<TARGET_FILE:${step}>
+                     ${GOLDEN_DIR}/${step}/default.png ${OUT_DIR}/egl/${step})
+    set_tests_properties(${step}.egl PROPERTIES LABELS "snapshot;egl"
+      ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_HEADLESS_BACKEND=egl;ASE_UPDATE_GOLDENS=0")
+  endif()
+endforeach()
+ase_test(NAME harness.backends_agree
+         COMMAND bash ${TESTS_DIR}/backends.sh $<TARGET_FILE:asa05_viewer_pyramid>
+                 $<TARGET_FILE:asa26_interpolation> $<TARGET_FILE:image_compare> ${OUT_DIR}/backends)
+set_tests_properties(harness.backends_agree PROPERTIES LABELS "egl")
