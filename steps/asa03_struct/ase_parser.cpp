@@ -22,6 +22,15 @@ void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
     }
 }
 
+// A key that names a block must open it ('{' at the end of its line): its reader
+// would otherwise take the closing "}" of the enclosing block, and the lines after
+// it, for its own.
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key) {
+    if (!KeyIs(line, key)) return false;
+    if (line.back() != '{') reader.Fail(std::string(key) + " does not open a block (no '{' at the end of its line)");
+    return true;
+}
+
 // A count read from the file sizes an array: refuse one the file cannot hold
 // (every entry needs a line of at least a few bytes), so a broken count cannot
 // make us allocate gigabytes.
@@ -44,7 +53,7 @@ AseMesh AseParser::Parse() {
     AseMesh mesh;
     std::string line;
     while (reader_.ReadLine(line)) {
-        if (KeyIs(line, "*GEOMOBJECT")) {
+        if (OpensBlock(reader_, line, "*GEOMOBJECT")) {
             ReadGeomObject(mesh);
             return mesh;
         }

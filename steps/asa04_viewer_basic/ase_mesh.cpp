@@ -13,7 +13,9 @@ void AseParser::ReadGeomObject(AseMesh& mesh) {
     while (NextInBlock(reader_, depth, line)) {
         if (KeyIs(line, "*NODE_NAME")) {
             mesh.nodeName = ValueScanner(reader_, line).Quoted("node name");
-        } else if (KeyIs(line, "*MESH")) {
+        } else if (OpensBlock(reader_, line, "*MESH")) {
+            // A second *MESH would mix its counts with the first one's lists.
+            if (haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has a second *MESH");
             ReadMesh(mesh);
             haveMesh = true;
         } else {
@@ -28,14 +30,18 @@ void AseParser::ReadMesh(AseMesh& mesh) {
     int numVertex = -1, numFaces = -1;
     std::string line;
     while (NextInBlock(reader_, depth, line)) {
+        // A count given twice could leave a list read with the first one (faces
+        // using vertices that the second one dropped): one count each.
         if (KeyIs(line, "*MESH_NUMVERTEX")) {
+            if (numVertex >= 0) reader_.Fail("*MESH_NUMVERTEX is given a second time in this *MESH");
             numVertex = ReadCount(reader_, line, "vertex count", fileSize_);
         } else if (KeyIs(line, "*MESH_NUMFACES")) {
+            if (numFaces >= 0) reader_.Fail("*MESH_NUMFACES is given a second time in this *MESH");
             numFaces = ReadCount(reader_, line, "face count", fileSize_);
-        } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_VERTEX_LIST")) {
             if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
             ReadVertexList(mesh, numVertex);
-        } else if (KeyIs(line, "*MESH_FACE_LIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_FACE_LIST")) {
             if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
             ReadFaceList(mesh, numFaces, numVertex);
         } else {

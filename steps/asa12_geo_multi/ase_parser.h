@@ -14,6 +14,7 @@ namespace ase {
 // Block helpers (ase_parser.cpp).
 bool NextInBlock(LineReader& reader, int depth, std::string& line);
 void SkipBlockIfOpened(LineReader& reader, const std::string& line);
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key);
 int ReadCount(LineReader& reader, const std::string& line, const char* what, std::uintmax_t fileSize);
 
 class AseParser {

@@ -12,7 +12,7 @@ void AseParser::ReadMaterialList(std::vector<AseMaterial>& materials) {
         if (KeyIs(line, "*MATERIAL_COUNT")) {
             count = ReadCount(reader_, line, "material count", fileSize_);
             materials.assign(size_t(count), AseMaterial());
-        } else if (KeyIs(line, "*MATERIAL")) {
+        } else if (OpensBlock(reader_, line, "*MATERIAL")) {
             int index = ValueScanner(reader_, line).Int("material number");
             if (index < 0 || index >= count)
                 reader_.Fail("*MATERIAL " + std::to_string(index) + " is outside *MATERIAL_COUNT " + std::to_string(count));
@@ -31,9 +31,9 @@ void AseParser::ReadMaterial(AseMaterial& material, int nesting) {
         if (KeyIs(line, "*MATERIAL_DIFFUSE")) {
             ValueScanner values(reader_, line);
             for (float& c : material.diffuse) c = values.Float("colour");
-        } else if (KeyIs(line, "*MAP_DIFFUSE")) {
+        } else if (OpensBlock(reader_, line, "*MAP_DIFFUSE")) {
             ReadDiffuseMap(material);
-        } else if (KeyIs(line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
+        } else if (OpensBlock(reader_, line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
             material.submaterials.emplace_back();
             ReadMaterial(material.submaterials.back(), nesting + 1);
         } else {
