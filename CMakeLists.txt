@@ -19,6 +19,19 @@ if(ASE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz preset (tests/fuzz/, tests/fuzz.sh): clang's libFuzzer with ASan and UBSan.
+# Every file is instrumented (the lesson code is what is fuzzed); only the fuzz
+# targets and the libraries they need are built, the steps' programs and the
+# CTest suite are not.
+option(ASE_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(ASE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ASE_FUZZ needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Dependencies: Debian packages only (see .ci/install-deps).
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
@@ -46,6 +59,9 @@ function(add_step name)
   target_include_directories(${name}_lesson PUBLIC ${CMAKE_SOURCE_DIR}/steps/${name})
   target_compile_definitions(${name}_lesson PUBLIC ASE_STEP_NAME="${name}")
   add_executable(${name} ${CMAKE_SOURCE_DIR}/steps/${name}/main.cpp)
+  if(ASE_FUZZ)
+    set_property(TARGET ${name} PROPERTY EXCLUDE_FROM_ALL ON)
+  endif()
   target_link_libraries(${name} PRIVATE ${name}_lesson)
   if(STEP_TEXT)
     target_link_libraries(${name}_lesson PUBLIC ase_common_core)
@@ -76,4 +92,8 @@ add_step(asa26_interpolation)
 # `cmake --build build --target steps` builds every lesson and nothing else.
 add_custom_target(steps DEPENDS ${ASE_STEPS})
 
-add_subdirectory(tests)
+if(ASE_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,49 @@
+// tests/fuzz/fuzz_anim.cpp - libFuzzer target of lessons 3.5 and 3.6 (asa25 on):
+// LoadAseFile, then every node posed by Animator::Evaluate at a few ticks (the
+// scene's first, middle and last frame, before and after it, at and between the
+// samples of the tracks), and the --check oracle. Every world matrix must be finite.
+#include <cstdio>
+
+#include "animation.h"
+#include "fuzz_model.h"
+
+namespace {
+
+void Pose(ase::Animator& animator, const ase::AseFile& file, double tick) {
+    animator.Evaluate(file, tick);
+    FUZZ_CHECK(animator.Worlds().size() == file.nodes.size());
+    for (const glm::mat4& world : animator.Worlds()) FUZZ_CHECK(fuzz::FiniteMatrix(world));
+}
+
+template <class Keys>
+void PoseAtKeys(ase::Animator& animator, const ase::AseFile& file, const Keys& keys) {
+    for (std::size_t i = 0; i < keys.size() && i < 4; ++i) {
+        Pose(animator, file, keys[i].tick);
+        Pose(animator, file, keys[i].tick + 0.5);
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    static std::FILE* devNull = std::fopen("/dev/null", "w");
+    const std::string& path = fuzz::WriteInput(data, size);
+    try {
+        ase::AseFile file = ase::LoadAseFile(path);
+        fuzz::CheckFile(file);
+        ase::Animator animator(file);
+        const ase::AseScene& scene = file.scene;
+        double first = double(scene.firstFrame) * scene.ticksPerFrame, last = double(scene.lastFrame) * scene.ticksPerFrame;
+        for (double tick : {first, (first + last) / 2, last, first - 1000, last + 1000, scene.TickAt(0.5)})
+            Pose(animator, file, tick);
+        for (std::size_t n = 0; n < file.nodes.size() && n < 4; ++n) {
+            PoseAtKeys(animator, file, file.nodes[n].track.position);
+            PoseAtKeys(animator, file, file.nodes[n].track.rotation);
+            PoseAtKeys(animator, file, file.nodes[n].track.scale);
+        }
+        ase::CheckAgainstFile(file, devNull);
+    } catch (const ase::InputError& e) {
+        fuzz::CheckError(e, path, size);
+    }
+    return 0;
+}

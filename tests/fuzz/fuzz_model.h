@@ -1,0 +1,97 @@
+// tests/fuzz/fuzz_model.h - the consistency checks of what a loader returns,
+// lesson by lesson (ASE_STEP_NUMBER): a loader may refuse a file, but what it
+// accepts must be safe to draw and animate. Included by fuzz_mesh.cpp and
+// fuzz_anim.cpp; every check ends in __builtin_trap() (FUZZ_CHECK).
+#pragma once
+
+#include <vector>
+
+#include "ase_model.h"
+#include "fuzz_common.h"
+
+namespace fuzz {
+
+inline bool Inside(int index, std::size_t size) { return index >= 0 && std::size_t(index) < size; }
+
+// Lessons 1.3 to 3.5: the arrays of one mesh.
+inline void CheckMesh(const ase::AseMesh& mesh) {
+    for (const ase::AseVertex& v : mesh.vertices) FUZZ_CHECK(Finite(v.x) && Finite(v.y) && Finite(v.z));
+    for (const ase::AseFace& f : mesh.faces)  // every face index inside its vertex list
+        FUZZ_CHECK(Inside(f.a, mesh.vertices.size()) && Inside(f.b, mesh.vertices.size()) &&
+                   Inside(f.c, mesh.vertices.size()));
+#if ASE_STEP_NUMBER >= 13
+    for (const ase::AseTexVertex& t : mesh.tvertices) FUZZ_CHECK(Finite(t.u) && Finite(t.v));
+    // The renderer pairs face i with t-face i: none, or one for every face.
+    FUZZ_CHECK(mesh.tfaces.empty() || mesh.tfaces.size() == mesh.faces.size());
+    for (const ase::AseFace& f : mesh.tfaces)  // every t-face index inside the texture vertices
+        FUZZ_CHECK(Inside(f.a, mesh.tvertices.size()) && Inside(f.b, mesh.tvertices.size()) &&
+                   Inside(f.c, mesh.tvertices.size()));
+#endif
+#if ASE_STEP_NUMBER == 21
+    FUZZ_CHECK(FiniteMatrix(mesh.tmWorld));
+#endif
+#if ASE_STEP_NUMBER >= 25
+    FUZZ_CHECK(mesh.worldVertices.size() == mesh.vertices.size());
+    for (const ase::AseVertex& v : mesh.worldVertices) FUZZ_CHECK(Finite(v.x) && Finite(v.y) && Finite(v.z));
+#endif
+}
+
+#if ASE_STEP_NUMBER >= 13
+inline void CheckMaterial(const ase::AseMaterial& material) {
+    for (float c : material.diffuse) FUZZ_CHECK(Finite(c));
+    for (const ase::AseMaterial& sub : material.submaterials) CheckMaterial(sub);
+}
+#endif
+
+#if ASE_STEP_NUMBER >= 24
+template <class Keys>
+void CheckTicks(const Keys& keys) {
+    for (std::size_t i = 1; i < keys.size(); ++i) FUZZ_CHECK(keys[i - 1].tick <= keys[i].tick);
+}
+
+inline bool FiniteQuat(const glm::quat& q) { return Finite(q.x) && Finite(q.y) && Finite(q.z) && Finite(q.w); }
+inline bool FiniteVec(const glm::vec3& v) { return Finite(v.x) && Finite(v.y) && Finite(v.z); }
+
+inline void CheckTrack(const ase::AseTrack& track) {
+    CheckTicks(track.position);
+    CheckTicks(track.rotation);
+    CheckTicks(track.scale);
+    for (const ase::AsePosKey& key : track.position) FUZZ_CHECK(FiniteVec(key.position));
+    for (const ase::AseRotKey& key : track.rotation) FUZZ_CHECK(FiniteQuat(key.rotation));
+    for (const ase::AseScaleKey& key : track.scale) FUZZ_CHECK(FiniteVec(key.scale) && FiniteQuat(key.axes));
+}
+#endif
+
+#if ASE_STEP_NUMBER >= 11
+// Lesson 2.1 on: the whole file.
+inline void CheckFile(const ase::AseFile& file) {
+    FUZZ_CHECK(!file.geometries.empty());  // "the file has no *GEOMOBJECT" otherwise
+    for (const ase::AseMesh& mesh : file.geometries) CheckMesh(mesh);
+#if ASE_STEP_NUMBER >= 13
+    for (const ase::AseMaterial& material : file.materials) CheckMaterial(material);
+    for (const ase::AseMesh& mesh : file.geometries)
+        FUZZ_CHECK(mesh.materialRef == -1 || Inside(mesh.materialRef, file.materials.size()));
+#endif
+#if ASE_STEP_NUMBER >= 22
+    for (std::size_t g = 0; g < file.geometries.size(); ++g) {
+        int node = file.geometries[g].node;
+        FUZZ_CHECK(Inside(node, file.nodes.size()) && file.nodes[std::size_t(node)].geometry == int(g));
+    }
+    for (std::size_t i = 0; i < file.nodes.size(); ++i) {
+        const ase::AseNode& node = file.nodes[i];
+        FUZZ_CHECK(node.parent >= -1 && node.parent < int(i));  // every parent earlier than its child
+        FUZZ_CHECK(node.geometry == -1 || Inside(node.geometry, file.geometries.size()));
+        FUZZ_CHECK(FiniteMatrix(node.tmWorld) && FiniteMatrix(node.tmLocal));
+#if ASE_STEP_NUMBER >= 24
+        CheckTrack(node.track);
+#endif
+    }
+#endif
+#if ASE_STEP_NUMBER >= 23
+    const ase::AseScene& scene = file.scene;
+    FUZZ_CHECK(scene.ticksPerFrame > 0 && scene.frameSpeed > 0 && scene.firstFrame <= scene.lastFrame);
+#endif
+}
+#endif
+
+}  // namespace fuzz

@@ -1,0 +1,81 @@
+// tests/fuzz/fuzz_reader.cpp - libFuzzer target of lessons 1.1 and 1.2, built
+// against every step's own copy: the line reader (every step) and, from asa02 on,
+// the key test and the value scanner, on every line of the input.
+#include <string>
+#include <vector>
+
+#include "ase_reader.h"
+#include "fuzz_common.h"
+
+namespace {
+
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// Every line comes out trimmed, numbered one after the other, with the open blocks
+// counted; returns the lines (reading them again after Rewind must give the same).
+std::vector<std::string> ReadAll(ase::LineReader& reader) {
+    std::vector<std::string> lines;
+    std::string line;
+    while (reader.ReadLine(line)) {
+        FUZZ_CHECK(reader.Line() == int(lines.size()) + 1);
+        FUZZ_CHECK(reader.Depth() >= 0);
+        FUZZ_CHECK(line.empty() || (!IsBlank(line.front()) && !IsBlank(line.back())));
+        FUZZ_CHECK(line.find('\n') == std::string::npos);
+        FUZZ_CHECK(ase::Trim(line) == line);
+        lines.push_back(line);
+    }
+    FUZZ_CHECK(reader.Depth() == 0);  // the end inside a block is an error, not a return
+    return lines;
+}
+
+#if ASE_STEP_NUMBER >= 2
+// Takes a line apart one of four ways (the next line the next way): all whole
+// numbers, all numbers, quoted strings and words, or face labels and numbers.
+// An error must be this line's, one line long.
+void ScanLine(const ase::LineReader& reader, const std::string& line, int way, std::size_t size) {
+    std::string_view key = ase::KeyOf(line);
+    FUZZ_CHECK(ase::KeyIs(line, key) || key.empty());
+    FUZZ_CHECK(key.find(' ') == std::string_view::npos && key.find('\t') == std::string_view::npos);
+    {
+        try {
+            ase::ValueScanner values(reader, line);
+            for (int n = 0; !values.AtEnd(); ++n) {
+                FUZZ_CHECK(n <= int(line.size()));  // every value read uses up some of the line
+                switch (way % 4) {
+                    case 0: values.Int("n"); break;
+                    case 1: FUZZ_CHECK(fuzz::Finite(values.Float("x"))); break;
+                    case 2: (n % 2 ? values.Word("w") : values.Quoted("q")); break;
+                    default: n % 2 ? (void)values.Int("i") : values.Expect("A"); break;
+                }
+            }
+        } catch (const ase::InputError& e) {
+            fuzz::CheckError(e, reader.Path(), size);
+            FUZZ_CHECK(e.line() == reader.Line());
+        }
+    }
+}
+#endif
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string& path = fuzz::WriteInput(data, size);
+    try {
+        ase::LineReader reader(path);
+        std::vector<std::string> lines = ReadAll(reader);
+        reader.Rewind();
+        FUZZ_CHECK(reader.Line() == 0 && reader.Depth() == 0);
+        std::string line;
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            FUZZ_CHECK(reader.ReadLine(line));
+            FUZZ_CHECK(line == lines[i]);
+#if ASE_STEP_NUMBER >= 2
+            ScanLine(reader, line, int(i), size);
+#endif
+        }
+        FUZZ_CHECK(!reader.ReadLine(line));
+    } catch (const ase::InputError& e) {
+        fuzz::CheckError(e, path, size);
+    }
+    return 0;
+}
