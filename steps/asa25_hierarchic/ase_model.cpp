@@ -154,7 +154,7 @@ private:
             else if (KeyIs(line, "*CONTROL_POS_TRACK")) ReadPositionTrack(track.position);
             else if (KeyIs(line, "*CONTROL_ROT_TRACK")) ReadRotationTrack(track.rotation);
             else if (KeyIs(line, "*CONTROL_SCALE_TRACK")) ReadScaleTrack(track.scale);
-            else if (line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
+            else if (!line.empty() && line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
                 // Key-framed controllers (TCB, Bezier, linear) are not this lesson's:
                 // the exporter writes sampled tracks unless told otherwise.
                 std::fprintf(stderr, "%s:%d: warning: %s is not read (only sampled tracks are); \"%s\" keeps the static value for it\n",
