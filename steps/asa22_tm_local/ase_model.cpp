@@ -53,11 +53,12 @@ public:
 
     AseFile Parse() {
         // Lesson 2.1: the file does not say how many *GEOMOBJECTs it holds.
-        // Count them in a first pass over the top-level blocks...
+        // Count them in a first pass over the top-level blocks (a line that opens
+        // one: a "*GEOMOBJECT" line inside another block is not one)...
         int count = 0;
         std::string line;
         while (reader_.ReadLine(line))
-            if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT")) ++count;
+            if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT") && line.back() == '{') ++count;
         if (count == 0) reader_.Fail("the file has no *GEOMOBJECT");
 
         // ...then rewind, allocate them all, and parse each in a second pass.
