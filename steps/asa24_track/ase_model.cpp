@@ -412,6 +412,8 @@ private:
                 for (float& c : mesh.wireColor) c = values.Float("colour");
                 mesh.hasWireColor = true;
             } else if (KeyIs(line, "*MESH")) {
+                // A second *MESH would mix its counts with the first one's lists.
+                if (haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has a second *MESH");
                 ReadMesh(mesh);
                 haveMesh = true;
             } else {
@@ -427,9 +429,13 @@ private:
         int numVertex = -1, numFaces = -1, numTVertex = -1, numTVFaces = -1;
         std::string line;
         while (NextInBlock(reader_, depth, line)) {
+            // A count given twice could leave a list read with the first one (faces
+            // using vertices that the second one dropped): one count each.
             if (KeyIs(line, "*MESH_NUMVERTEX")) {
+                if (numVertex >= 0) reader_.Fail("*MESH_NUMVERTEX is given a second time in this *MESH");
                 numVertex = ReadCount(reader_, line, "vertex count", fileSize_);
             } else if (KeyIs(line, "*MESH_NUMFACES")) {
+                if (numFaces >= 0) reader_.Fail("*MESH_NUMFACES is given a second time in this *MESH");
                 numFaces = ReadCount(reader_, line, "face count", fileSize_);
             } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
                 if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
