@@ -446,11 +446,13 @@ private:
                 if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
                 ReadFaceList(mesh, numFaces, numVertex);
             } else if (KeyIs(line, "*MESH_NUMTVERTEX")) {
+                if (numTVertex >= 0) reader_.Fail("*MESH_NUMTVERTEX is given a second time in this *MESH");
                 numTVertex = ReadCount(reader_, line, "texture vertex count", fileSize_);
             } else if (KeyIs(line, "*MESH_TVERTLIST")) {
                 if (numTVertex < 0) reader_.Fail("*MESH_TVERTLIST comes before *MESH_NUMTVERTEX");
                 ReadTexVertexList(mesh, numTVertex);
             } else if (KeyIs(line, "*MESH_NUMTVFACES")) {
+                if (numTVFaces >= 0) reader_.Fail("*MESH_NUMTVFACES is given a second time in this *MESH");
                 numTVFaces = ReadCount(reader_, line, "texture face count", fileSize_);
                 if (numTVFaces != std::max(numFaces, 0))
                     reader_.Fail("*MESH_NUMTVFACES " + std::to_string(numTVFaces) + " differs from *MESH_NUMFACES " +
