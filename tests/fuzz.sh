@@ -27,8 +27,9 @@ build=$root/build-fuzz
 work=$build/fuzz
 corpus_dir=${ASE_CORPUS_DIR:-$root/../shared/corpus}
 
+mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz.sh: no clang++: run .ci/install-deps" >&2; exit 1; }
-cmake --preset fuzz > "$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 1; }
+cmake --preset fuzz > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 
 # The targets of the steps asked for, in step order, kinds reader, mesh, anim.
 targets=()
@@ -40,8 +41,8 @@ for dir in $(ls -d steps/"$step"*/ 2> /dev/null | sort); do
 done
 [ ${#targets[@]} -gt 0 ] || { echo "fuzz.sh: no step matches '$step'" >&2; exit 2; }
 start=$SECONDS
-nice -n 10 cmake --build --preset fuzz --target "${targets[@]}" > "$build.build.log" 2>&1 ||
-  { tail -30 "$build.build.log" >&2; exit 1; }
+nice -n 10 cmake --build --preset fuzz --target "${targets[@]}" > "$build/build.log" 2>&1 ||
+  { tail -30 "$build/build.log" >&2; exit 1; }
 echo "fuzz.sh: built ${#targets[@]} targets in $((SECONDS - start)) s"
 
 # The seeds, made afresh: a file's path, slashes as '_', is its name.
