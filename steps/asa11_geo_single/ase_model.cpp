@@ -24,6 +24,15 @@ void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
     }
 }
 
+// A key that names a block must open it ('{' at the end of its line): its reader
+// would otherwise take the closing "}" of the enclosing block, and the lines after
+// it, for its own.
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key) {
+    if (!KeyIs(line, key)) return false;
+    if (line.back() != '{') reader.Fail(std::string(key) + " does not open a block (no '{' at the end of its line)");
+    return true;
+}
+
 // A count read from the file sizes an array: refuse one the file cannot hold
 // (every entry needs a line of at least a few bytes), so a broken count cannot
 // make us allocate gigabytes.
@@ -74,7 +83,7 @@ private:
         while (NextInBlock(reader_, depth, line)) {
             if (KeyIs(line, "*NODE_NAME")) {
                 mesh.nodeName = ValueScanner(reader_, line).Quoted("node name");
-            } else if (KeyIs(line, "*MESH")) {
+            } else if (OpensBlock(reader_, line, "*MESH")) {
                 // A second *MESH would mix its counts with the first one's lists.
                 if (haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has a second *MESH");
                 ReadMesh(mesh);
@@ -99,10 +108,10 @@ private:
             } else if (KeyIs(line, "*MESH_NUMFACES")) {
                 if (numFaces >= 0) reader_.Fail("*MESH_NUMFACES is given a second time in this *MESH");
                 numFaces = ReadCount(reader_, line, "face count", fileSize_);
-            } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_VERTEX_LIST")) {
                 if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
                 ReadVertexList(mesh, numVertex);
-            } else if (KeyIs(line, "*MESH_FACE_LIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_FACE_LIST")) {
                 if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
                 ReadFaceList(mesh, numFaces, numVertex);
             } else {

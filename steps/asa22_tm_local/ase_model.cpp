@@ -31,6 +31,15 @@ void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
     }
 }
 
+// A key that names a block must open it ('{' at the end of its line): its reader
+// would otherwise take the closing "}" of the enclosing block, and the lines after
+// it, for its own.
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key) {
+    if (!KeyIs(line, key)) return false;
+    if (line.back() != '{') reader.Fail(std::string(key) + " does not open a block (no '{' at the end of its line)");
+    return true;
+}
+
 // A count read from the file sizes an array: refuse one the file cannot hold
 // (every entry needs a line of at least a few bytes), so a broken count cannot
 // make us allocate gigabytes.
@@ -117,9 +126,9 @@ private:
             file.nodes[size_t(node)].name = ValueScanner(reader_, line).Quoted("node name");
         } else if (KeyIs(line, "*NODE_PARENT")) {
             file.nodes[size_t(node)].parentName = ValueScanner(reader_, line).Quoted("parent name");
-        } else if (KeyIs(line, "*NODE_TM") && nodeTms++ == 0) {
+        } else if (OpensBlock(reader_, line, "*NODE_TM") && nodeTms++ == 0) {
             file.nodes[size_t(node)].tmWorld = ReadNodeTm(nullptr);
-        } else if (KeyIs(line, "*NODE_TM")) {
+        } else if (OpensBlock(reader_, line, "*NODE_TM")) {
             int target = NewNode(file, "TARGET");
             std::string name = file.nodes[size_t(node)].name + ".Target";
             file.nodes[size_t(target)].tmWorld = ReadNodeTm(&name);
@@ -187,7 +196,7 @@ private:
             if (KeyIs(line, "*MATERIAL_COUNT")) {
                 count = ReadCount(reader_, line, "material count", fileSize_);
                 materials.assign(size_t(count), AseMaterial());
-            } else if (KeyIs(line, "*MATERIAL")) {
+            } else if (OpensBlock(reader_, line, "*MATERIAL")) {
                 int index = ValueScanner(reader_, line).Int("material number");
                 if (index < 0 || index >= count)
                     reader_.Fail("*MATERIAL " + std::to_string(index) + " is outside *MATERIAL_COUNT " + std::to_string(count));
@@ -208,9 +217,9 @@ private:
             } else if (KeyIs(line, "*MATERIAL_DIFFUSE")) {
                 ValueScanner values(reader_, line);
                 for (float& c : material.diffuse) c = values.Float("colour");
-            } else if (KeyIs(line, "*MAP_DIFFUSE")) {
+            } else if (OpensBlock(reader_, line, "*MAP_DIFFUSE")) {
                 ReadDiffuseMap(material);
-            } else if (KeyIs(line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
+            } else if (OpensBlock(reader_, line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
                 material.submaterials.emplace_back();
                 ReadMaterial(material.submaterials.back(), nesting + 1);
             } else {
@@ -273,7 +282,7 @@ private:
                 ValueScanner values(reader_, line);
                 for (float& c : mesh.wireColor) c = values.Float("colour");
                 mesh.hasWireColor = true;
-            } else if (KeyIs(line, "*MESH")) {
+            } else if (OpensBlock(reader_, line, "*MESH")) {
                 // A second *MESH would mix its counts with the first one's lists.
                 if (haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has a second *MESH");
                 ReadMesh(mesh);
@@ -299,16 +308,16 @@ private:
             } else if (KeyIs(line, "*MESH_NUMFACES")) {
                 if (numFaces >= 0) reader_.Fail("*MESH_NUMFACES is given a second time in this *MESH");
                 numFaces = ReadCount(reader_, line, "face count", fileSize_);
-            } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_VERTEX_LIST")) {
                 if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
                 ReadVertexList(mesh, numVertex);
-            } else if (KeyIs(line, "*MESH_FACE_LIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_FACE_LIST")) {
                 if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
                 ReadFaceList(mesh, numFaces, numVertex);
             } else if (KeyIs(line, "*MESH_NUMTVERTEX")) {
                 if (numTVertex >= 0) reader_.Fail("*MESH_NUMTVERTEX is given a second time in this *MESH");
                 numTVertex = ReadCount(reader_, line, "texture vertex count", fileSize_);
-            } else if (KeyIs(line, "*MESH_TVERTLIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_TVERTLIST")) {
                 if (numTVertex < 0) reader_.Fail("*MESH_TVERTLIST comes before *MESH_NUMTVERTEX");
                 ReadTexVertexList(mesh, numTVertex);
             } else if (KeyIs(line, "*MESH_NUMTVFACES")) {
@@ -317,7 +326,7 @@ private:
                 if (numTVFaces != std::max(numFaces, 0))
                     reader_.Fail("*MESH_NUMTVFACES " + std::to_string(numTVFaces) + " differs from *MESH_NUMFACES " +
                                  std::to_string(std::max(numFaces, 0)));
-            } else if (KeyIs(line, "*MESH_TFACELIST")) {
+            } else if (OpensBlock(reader_, line, "*MESH_TFACELIST")) {
                 if (numTVFaces < 0) reader_.Fail("*MESH_TFACELIST comes before *MESH_NUMTVFACES");
                 ReadTexFaceList(mesh, numTVFaces, int(mesh.tvertices.size()));
             } else {
