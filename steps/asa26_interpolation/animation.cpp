@@ -29,8 +29,9 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
     b.from = b.to = &*(after - 1);
     if (after == keys.end()) return b;
     b.to = &*after;
-    step = std::min(step, b.to->tick - b.from->tick);
-    double moveStart = b.to->tick - step;
+    // Ticks are any int the file wrote: their difference is taken in 64 bits.
+    step = int(std::min<long long>(step, (long long)b.to->tick - b.from->tick));
+    double moveStart = double(b.to->tick) - step;
     b.t = tick <= moveStart ? 0.0 : (tick - moveStart) / step;
     return b;
 }
@@ -39,7 +40,8 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
 template <class Key>
 int SamplingStep(const std::vector<Key>& keys) {
     int step = 1 << 30;
-    for (size_t i = 1; i < keys.size(); ++i) step = std::min(step, std::max(keys[i].tick - keys[i - 1].tick, 1));
+    for (size_t i = 1; i < keys.size(); ++i)
+        step = int(std::min<long long>(step, std::max<long long>((long long)keys[i].tick - keys[i - 1].tick, 1)));
     return step;
 }
 
