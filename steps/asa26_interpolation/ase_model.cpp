@@ -742,7 +742,7 @@ void AseModel::Create(const std::string& path) {
     // camera sees all of it: each mesh's local box, posed at 16 times of the scene.
     const AseScene& scene = file_.scene;
     for (int i = 0; i <= 16; ++i) {
-        double frame = scene.firstFrame + (scene.lastFrame - scene.firstFrame) * i / 16.0;
+        double frame = scene.firstFrame + (double(scene.lastFrame) - scene.firstFrame) * i / 16.0;
         animator_->Evaluate(file_, frame * scene.ticksPerFrame);
         for (const AseMesh& mesh : file_.geometries) {
             if (mesh.vertices.empty()) continue;
