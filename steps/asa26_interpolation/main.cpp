@@ -41,7 +41,7 @@ void PrintScene(const ase::AseScene& scene, const ase::ViewerOptions& options) {
     double tick = scene.TickAt(seconds);
     std::printf("frames %d to %d, %d frames a second, %d ticks a frame: %.4f seconds\n", scene.firstFrame,
                 scene.lastFrame, scene.frameSpeed, scene.ticksPerFrame,
-                double(scene.lastFrame - scene.firstFrame) / scene.frameSpeed);
+                (double(scene.lastFrame) - scene.firstFrame) / scene.frameSpeed);
     std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, tick / scene.ticksPerFrame, tick);
 }
 
