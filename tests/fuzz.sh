@@ -27,6 +27,7 @@ build=$root/build-fuzz
 work=$build/fuzz
 corpus_dir=${ASE_CORPUS_DIR:-$root/../shared/corpus}
 
+bash .ci/install-deps
 mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz.sh: no clang++: run .ci/install-deps" >&2; exit 1; }
 cmake --preset fuzz > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
