@@ -27,11 +27,14 @@ LocalParts RestOf(const AseNode& node) {
     const glm::mat4& local = node.tmLocal;
     LocalParts parts;
     parts.position = glm::vec3(local[3]);
-    glm::mat3 m(local);
-    float mirror = glm::determinant(m) < 0 ? -1.0f : 1.0f;
-    parts.scale = mirror * glm::vec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
-    glm::mat3 rotation(m[0] / parts.scale.x, m[1] / parts.scale.y, m[2] / parts.scale.z);
-    parts.rotation = glm::normalize(glm::quat_cast(rotation));
+    // In double: the length of an axis like (1, 3e30, 0) overflows a float on the way
+    // (its square), and the rotation would come out NaN.
+    glm::dmat3 m{glm::mat3(local)};
+    double mirror = glm::determinant(m) < 0 ? -1.0 : 1.0;
+    glm::dvec3 scale = mirror * glm::dvec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
+    parts.scale = glm::vec3(scale);
+    glm::dmat3 rotation(m[0] / scale.x, m[1] / scale.y, m[2] / scale.z);
+    parts.rotation = glm::quat(glm::normalize(glm::quat_cast(rotation)));
     return parts;
 }
 
