@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "ase_model.h"
+#include "ase_data.h"
 #include "fuzz_common.h"
 
 namespace fuzz {
