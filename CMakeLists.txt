@@ -36,7 +36,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)  # optional: without it the EGL backend renders headless
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 

@@ -29,10 +29,15 @@ add_library(ase_common_viewer STATIC
   app.cpp window.cpp headless.cpp headless_egl.cpp camera.cpp grid.cpp
   shader.cpp renderer.cpp image.cpp texture.cpp)
 # OSMesa: its headers here, its library opened at run time (headless.cpp).
-find_library(ASE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
-get_filename_component(ASE_OSMESA_LIBRARY ${ASE_OSMESA_LIBRARY} REALPATH)
-target_include_directories(ase_common_viewer PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_compile_definitions(ase_common_viewer PRIVATE ASE_OSMESA_LIBRARY="${ASE_OSMESA_LIBRARY}")
+# Mesa 25.1 removed OSMesa: without it only the EGL backend is built.
+if(OSMESA_FOUND)
+  find_library(ASE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+  get_filename_component(ASE_OSMESA_LIBRARY ${ASE_OSMESA_LIBRARY} REALPATH)
+  target_include_directories(ase_common_viewer PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_definitions(ase_common_viewer PRIVATE ASE_HAVE_OSMESA ASE_OSMESA_LIBRARY="${ASE_OSMESA_LIBRARY}")
+else()
+  message(STATUS "No OSMesa: headless rendering through EGL only")
+endif()
 # EGL, the second headless backend: its headers from pkg-config `egl` (Debian's
 # libegl-dev), its library opened at run time as well (headless_egl.cpp says why).
 pkg_check_modules(EGL REQUIRED egl)

@@ -5,7 +5,9 @@
 // is rendered, so a run that only reads a model starts in milliseconds.
 #include "common/gl.h"  // before osmesa.h: glad must come before any GL header
 
+#ifdef ASE_HAVE_OSMESA
 #include <GL/osmesa.h>
+#endif
 #include <dlfcn.h>
 
 #include <chrono>
@@ -18,6 +20,8 @@
 #include "common/viewer.h"
 
 namespace ase {
+
+#ifdef ASE_HAVE_OSMESA
 namespace {
 
 // The four OSMesa functions we use, from the library opened at run time.
@@ -96,6 +100,13 @@ std::unique_ptr<HeadlessContext> CreateOsMesaContext(int width, int height, std:
     if (!context->Ready()) return nullptr;
     return context;
 }
+#else
+// Built without OSMesa (Mesa 25.1 and later have none): EGL is the headless backend.
+std::unique_ptr<HeadlessContext> CreateOsMesaContext(int, int, std::string& why) {
+    why = "this build has no OSMesa (Mesa 25.1 removed it); use --backend egl";
+    return nullptr;
+}
+#endif
 
 namespace {
 
