@@ -10,6 +10,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# The web build (the `web` preset, emscripten's toolchain) is web/web.cmake: every
+# viewer step as a WebAssembly page. None of the desktop build below applies to it.
+if(EMSCRIPTEN)
+  include(${CMAKE_SOURCE_DIR}/web/web.cmake)
+  return()
+endif()
+
 # Every executable lands in build/bin, so `build/bin/asa05_viewer_pyramid` runs any step.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -42,6 +42,14 @@ void Viewer::Shutdown() {
     renderer_.reset();
 }
 
+void Viewer::Reload(const std::string& modelPath) {
+    lesson_.Destroy();
+    context_ = Context(modelPath, context_.Options());
+    lesson_.Init(context_);
+    camera_.Frame(context_.BoundsMin(), context_.BoundsMax());
+    if (grid_) grid_->Build(context_.BoundsMin(), context_.BoundsMax());
+}
+
 void Viewer::FrameMove(double seconds) { lesson_.FrameMove(seconds); }
 
 void Viewer::Render(int width, int height) {
@@ -147,13 +155,23 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
 
     // The model is read before any window or GL context is made: bad input is
     // reported at once, and a --headless run that fails never starts OpenGL.
+#ifdef __EMSCRIPTEN__
+    // In the browser emscripten_set_main_loop (window.cpp) unwinds the stack of the
+    // functions that called it, this one included: the viewer lives on the heap, as long
+    // as the page. (main's frame, which holds the lesson, stays: it was entered first.)
+    Viewer& viewer = *new Viewer(step, lesson, std::move(context));
+#else
     Viewer viewer(step, lesson, std::move(context));
+#endif
     try {
         viewer.Init();
         if (options.loadOnly) {
             viewer.Shutdown();
             return 0;
         }
+#ifdef __EMSCRIPTEN__
+        return RunWindowed(viewer);  // the page's canvas; there is no headless backend
+#else
         if (!options.headless) {
             if (DisplayAvailable()) {
                 int result = RunWindowed(viewer);
@@ -165,6 +183,7 @@ int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
             }
         }
         return RunHeadless(viewer);
+#endif
     } catch (const InputError& e) {
         viewer.Shutdown();  // no GL objects were made yet: Destroy only frees memory
         return ReportError(e);

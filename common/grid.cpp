@@ -11,7 +11,7 @@
 namespace ase {
 namespace {
 
-const char* kLineVertex = R"(#version 330 core
+const char* kLineVertex = R"(
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aColor;
 uniform mat4 uViewProj;
@@ -22,7 +22,7 @@ void main() {
 }
 )";
 
-const char* kLineFragment = R"(#version 330 core
+const char* kLineFragment = R"(
 in vec3 vColor;
 out vec4 fragColor;
 void main() { fragColor = vec4(vColor, 1.0); }

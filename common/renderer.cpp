@@ -1,5 +1,6 @@
 #include "common/renderer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -9,7 +10,7 @@
 namespace ase {
 namespace {
 
-const char* kMeshVertex = R"(#version 330 core
+const char* kMeshVertex = R"(
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec2 aUV;
 uniform mat4 uWorld;
@@ -26,7 +27,7 @@ void main() {
 
 // Flat shading without normals: the face normal is the cross product of the
 // position's screen-space derivatives, turned to face the eye.
-const char* kMeshFragment = R"(#version 330 core
+const char* kMeshFragment = R"(
 in vec3 vWorld;
 in vec2 vUV;
 uniform vec3 uEye;
@@ -56,7 +57,9 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         std::swap(vao_, other.vao_);
         std::swap(vbo_, other.vbo_);
         std::swap(ibo_, other.ibo_);
+        std::swap(edgeIbo_, other.edgeIbo_);
         std::swap(indexCount_, other.indexCount_);
+        std::swap(edgeIndexCount_, other.edgeIndexCount_);
         std::swap(pendingVertices_, other.pendingVertices_);
         std::swap(pendingIndices_, other.pendingIndices_);
     }
@@ -66,11 +69,12 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
 GpuMesh::~GpuMesh() { Release(); }
 
 void GpuMesh::Release() {
+    if (edgeIbo_) glDeleteBuffers(1, &edgeIbo_);
     if (ibo_) glDeleteBuffers(1, &ibo_);
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    vao_ = vbo_ = ibo_ = 0;
-    indexCount_ = 0;
+    vao_ = vbo_ = ibo_ = edgeIbo_ = 0;
+    indexCount_ = edgeIndexCount_ = 0;
     pendingVertices_.clear();
     pendingIndices_.clear();
 }
@@ -99,6 +103,32 @@ void GpuMesh::Realize() const {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
     glBindVertexArray(0);
+
+    // The wireframe's lines: each edge of each triangle, an edge two triangles share once.
+    std::vector<std::uint64_t> edges;
+    edges.reserve(indices.size());
+    for (size_t i = 0; i + 2 < indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = indices[i + size_t(k)], b = indices[i + size_t((k + 1) % 3)];
+            if (a > b) std::swap(a, b);
+            edges.push_back((std::uint64_t(a) << 32) | b);
+        }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<std::uint32_t> lines;
+    lines.reserve(edges.size() * 2);
+    for (std::uint64_t edge : edges) {
+        lines.push_back(std::uint32_t(edge >> 32));
+        lines.push_back(std::uint32_t(edge));
+    }
+    glGenBuffers(1, &edgeIbo_);
+    glBindVertexArray(vao_);  // the element binding is vertex-array state: set it back below
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(std::uint32_t)), lines.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBindVertexArray(0);
+    edgeIndexCount_ = GLsizei(lines.size());
+
     pendingVertices_ = {};
     pendingIndices_ = {};
 }
@@ -108,6 +138,16 @@ void GpuMesh::Draw() const {
     if (vao_ == 0) Realize();
     glBindVertexArray(vao_);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void GpuMesh::DrawEdges() const {
+    if (indexCount_ == 0) return;
+    if (vao_ == 0) Realize();
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);  // the vertex array's index buffer, for this draw
+    glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBindVertexArray(0);
 }
 
@@ -130,7 +170,7 @@ void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, co
     glm::mat4 viewProj = projection * view;
     glUniformMatrix4fv(viewProjLoc_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniform3fv(eyeLoc_, 1, glm::value_ptr(eye));
-    glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
+    wireframe_ = wireframe;
 }
 
 void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture) {
@@ -142,12 +182,15 @@ void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, texture->Id());
     }
-    mesh.Draw();
+    if (wireframe_)
+        mesh.DrawEdges();
+    else
+        mesh.Draw();
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void Renderer::EndScene() {
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    wireframe_ = false;
     glUseProgram(0);
 }
 

@@ -35,7 +35,8 @@ public:
     ~GpuMesh();
 
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
-    void Draw() const;  // indexed triangles
+    void Draw() const;       // indexed triangles
+    void DrawEdges() const;  // every triangle edge once, as lines (the wireframe)
     bool Empty() const { return indexCount_ == 0; }
 
 private:
@@ -43,8 +44,9 @@ private:
     void Realize() const;  // the pending arrays into GL buffers
     mutable std::vector<RenderVertex> pendingVertices_;
     mutable std::vector<std::uint32_t> pendingIndices_;
-    mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, edgeIbo_ = 0;
     GLsizei indexCount_ = 0;
+    mutable GLsizei edgeIndexCount_ = 0;
 };
 
 // The scene pass: the framework calls BeginScene, the step's Render draws meshes.
@@ -55,6 +57,8 @@ public:
     Renderer& operator=(const Renderer&) = delete;
     ~Renderer();
 
+    // wireframe: meshes are drawn as their triangle edges (lines), on the desktop and
+    // in WebGL 2 alike (which has no glPolygonMode); hidden edges show too.
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
     // Draws with a flat colour, or with a texture (which then replaces the colour).
     void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
@@ -63,6 +67,7 @@ public:
 private:
     GLuint program_ = 0;
     GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1, texturedLoc_ = -1;
+    bool wireframe_ = false;
 };
 
 // Render state every frame starts from: depth test, back faces culled, and

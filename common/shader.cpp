@@ -7,9 +7,17 @@
 namespace ase {
 namespace {
 
+#ifdef __EMSCRIPTEN__
+// GLSL ES has no default precision for float in the fragment stage: say it for both.
+const char* kPrelude = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
+const char* kPrelude = "#version 330 core\n";
+#endif
+
 GLuint Compile(GLenum kind, const char* source) {
     GLuint shader = glCreateShader(kind);
-    glShaderSource(shader, 1, &source, nullptr);
+    const char* parts[] = {kPrelude, source};
+    glShaderSource(shader, 2, parts, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -23,6 +31,8 @@ GLuint Compile(GLenum kind, const char* source) {
 }
 
 }  // namespace
+
+const char* ShaderPrelude() { return kPrelude; }
 
 GLuint BuildProgram(const char* vertexSource, const char* fragmentSource) {
     GLuint vs = Compile(GL_VERTEX_SHADER, vertexSource);

@@ -25,6 +25,9 @@ public:
     // With a current GL context: the renderer and the grid.
     void CreateDevice();
     void Shutdown();  // the lesson's Destroy and the GPU objects, before the context goes
+    // With the device made: the lesson's Destroy, then its Init on another model;
+    // the camera and the grid fit it. Throws InputError (the page's file picker).
+    void Reload(const std::string& modelPath);
 
     void FrameMove(double seconds);
     void Render(int width, int height);

@@ -1,26 +1,43 @@
 // common/window.cpp - the window backend: GLFW, GL 3.3 core forward-compatible, vsync,
 // keyboard and mouse for the camera. With --screenshot it renders one frame, saves it
 // through the same read-back as the headless backend, and closes.
+//
+// The web build (emscripten) uses the same code: GLFW is emscripten's, the window
+// is the page's canvas with a WebGL 2 context, and the browser calls the loop's body
+// once a frame (emscripten_set_main_loop) instead of the while loop below. The page
+// drives the viewer through the few ase_* functions at the end (web/step.js).
 #include "common/gl.h"
-#define GLFW_INCLUDE_NONE  // glad provides the GL API
+#define GLFW_INCLUDE_NONE  // glad (desktop) or GLES3 (web) provides the GL API
 #include <GLFW/glfw3.h>
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#endif
+
+#include "common/error.h"
 #include "common/viewer.h"
 
 namespace ase {
 namespace {
 
 struct WindowState {
+    WindowState(Viewer& v, Clock c) : viewer(v), clock(c) {}
     Viewer& viewer;
     Clock clock;
+    GLFWwindow* window = nullptr;
+    std::string title;
+    bool oneShot = false;  // --screenshot: one frame, saved, then the window closes
     bool screenshotRequested = false;
     int screenshotCount = 0;
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
+    double lastTime = -1, titleTime = 0;  // lastTime < 0: no frame yet
+    int framesSinceTitle = 0;
+    int exitCode = 0;
 };
 
 WindowState& StateOf(GLFWwindow* window) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(window)); }
@@ -94,16 +111,25 @@ public:
     GlfwWindow(const std::string& title, int width, int height) {
         glfwSetErrorCallback(OnGlfwError);
         if (!glfwInit()) return;
+#ifdef __EMSCRIPTEN__
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);  // WebGL 2 (the link options pick version 2)
+        glfwWindowHint(GLFW_ALPHA_BITS, 0);                   // an opaque canvas, as the desktop frame
+#else
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+#endif
         glfwWindowHint(GLFW_SAMPLES, 0);  // no MSAA: the same pixels as the headless backend
         window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
         if (window_ == nullptr) return;
         glfwMakeContextCurrent(window_);
+#ifdef __EMSCRIPTEN__
+        ready_ = true;  // the GLES 3 functions are linked in, there is nothing to load
+#else
         ready_ = gladLoadGL(glfwGetProcAddress) != 0;
         glfwSwapInterval(1);  // vsync
+#endif
     }
     ~GlfwWindow() {
         if (window_ != nullptr) glfwDestroyWindow(window_);
@@ -118,7 +144,67 @@ private:
 };
 
 
+// One frame: the clock, the lesson's FrameMove and Render, a screenshot if asked,
+// the title. Returns false when the window is done (--screenshot written).
+bool DrawFrame(WindowState& s) {
+    Viewer& viewer = s.viewer;
+    double now = glfwGetTime();
+    if (s.lastTime < 0) s.lastTime = s.titleTime = now;  // the first frame shows the start time exactly
+    if (!s.oneShot) s.clock.Advance(now - s.lastTime);
+    s.lastTime = now;
+    s.clock.Wrap(viewer.LoopSeconds());  // a static scene has no timeline
+
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(s.window, &width, &height);  // pixels, not screen units (HiDPI)
+    viewer.FrameMove(s.clock.Seconds());
+    if (width > 0 && height > 0) viewer.Render(width, height);
+
+    if (s.oneShot || s.screenshotRequested) {
+        std::string path = s.oneShot ? viewer.Options().screenshot
+                                     : viewer.Step().name + "-" + std::to_string(++s.screenshotCount) + ".png";
+        s.screenshotRequested = false;
+#ifdef __EMSCRIPTEN__
+        // The page saves the canvas as a download (its pixels are still there in this frame).
+        EM_ASM({ if (Module.aseSaveScreenshot) Module.aseSaveScreenshot(UTF8ToString($0)); }, path.c_str());
+#else
+        bool ok = WriteScreenshot(viewer.ReadFramebuffer(width, height), path);
+        if (s.oneShot) {
+            s.exitCode = ok ? 0 : 3;
+            return false;
+        }
+#endif
+    }
+#ifdef __EMSCRIPTEN__
+    // The page's hook: the frame is drawn and its pixels can be read (web/step.js).
+    EM_ASM({ if (Module.aseFrameDrawn) Module.aseFrameDrawn(); });
+#endif
+    glfwSwapBuffers(s.window);
+    glfwPollEvents();
+
+    ++s.framesSinceTitle;
+    if (now - s.titleTime >= 0.5) {
+        char text[512];
+        std::snprintf(text, sizeof text, "%s - frame %.1f%s x%g%s - %.0f fps", s.title.c_str(),
+                      viewer.FrameAt(s.clock.Seconds()), s.clock.Playing() ? "" : " (paused)", s.clock.Speed(),
+                      s.clock.Looping() ? "" : " no loop", s.framesSinceTitle / (now - s.titleTime));
+        glfwSetWindowTitle(s.window, text);
+        s.titleTime = now;
+        s.framesSinceTitle = 0;
+    }
+    return true;
+}
+
+void InstallCallbacks(WindowState& state) {
+    glfwSetWindowUserPointer(state.window, &state);
+    glfwSetKeyCallback(state.window, OnKey);
+    glfwSetMouseButtonCallback(state.window, OnMouseButton);
+    glfwSetCursorPosCallback(state.window, OnCursor);
+    glfwSetScrollCallback(state.window, OnScroll);
+}
+
 }  // namespace
+
+#ifndef __EMSCRIPTEN__
 
 int RunWindowed(Viewer& viewer) {
     const ViewerOptions& options = viewer.Options();
@@ -128,51 +214,102 @@ int RunWindowed(Viewer& viewer) {
     ShutdownGuard guard{viewer};
     viewer.CreateDevice();
 
-    WindowState state{viewer, Clock(viewer.StartSeconds())};
-    GLFWwindow* handle = window.Handle();
-    glfwSetWindowUserPointer(handle, &state);
-    glfwSetKeyCallback(handle, OnKey);
-    glfwSetMouseButtonCallback(handle, OnMouseButton);
-    glfwSetCursorPosCallback(handle, OnCursor);
-    glfwSetScrollCallback(handle, OnScroll);
+    WindowState state(viewer, Clock(viewer.StartSeconds()));
+    state.window = window.Handle();
+    state.title = title;
+    state.oneShot = !options.screenshot.empty();
+    InstallCallbacks(state);
+    while (!glfwWindowShouldClose(state.window))
+        if (!DrawFrame(state)) break;
+    return state.exitCode;
+}
 
-    const bool oneShot = !options.screenshot.empty();
-    double lastTime = glfwGetTime(), titleTime = lastTime;
-    int framesSinceTitle = 0;
-    while (!glfwWindowShouldClose(handle)) {
-        double now = glfwGetTime();
-        if (!oneShot) state.clock.Advance(now - lastTime);
-        lastTime = now;
-        state.clock.Wrap(viewer.LoopSeconds());  // a static scene has no timeline
+#else  // __EMSCRIPTEN__
 
-        int width = 0, height = 0;
-        glfwGetFramebufferSize(handle, &width, &height);  // pixels, not screen units (HiDPI)
-        viewer.FrameMove(state.clock.Seconds());
-        if (width > 0 && height > 0) viewer.Render(width, height);
+namespace {
+// The page's viewer. emscripten_set_main_loop(..., 1) never returns: it unwinds the
+// stack of the function that called it, so what the loop uses lives on the heap.
+WindowState* g_state = nullptr;
 
-        if (oneShot || state.screenshotRequested) {
-            std::string path = oneShot ? options.screenshot
-                                       : viewer.Step().name + "-" + std::to_string(++state.screenshotCount) + ".png";
-            state.screenshotRequested = false;
-            bool ok = WriteScreenshot(viewer.ReadFramebuffer(width, height), path);
-            if (oneShot) return ok ? 0 : 3;
-        }
-        glfwSwapBuffers(handle);
-        glfwPollEvents();
+void WebFrame(void* state) { DrawFrame(*static_cast<WindowState*>(state)); }
+}  // namespace
 
-        ++framesSinceTitle;
-        if (now - titleTime >= 0.5) {
-            char text[512];
-            std::snprintf(text, sizeof text, "%s - frame %.1f%s x%g%s - %.0f fps", title.c_str(),
-                          viewer.FrameAt(state.clock.Seconds()), state.clock.Playing() ? "" : " (paused)",
-                          state.clock.Speed(), state.clock.Looping() ? "" : " no loop",
-                          framesSinceTitle / (now - titleTime));
-            glfwSetWindowTitle(handle, text);
-            titleTime = now;
-            framesSinceTitle = 0;
-        }
+int RunWindowed(Viewer& viewer) {
+    const ViewerOptions& options = viewer.Options();
+    const std::string title = viewer.Step().name + " - " + FileName(viewer.ModelPath());
+    auto* window = new GlfwWindow(title, options.width, options.height);  // lives as long as the page
+    if (!window->Ready()) {
+        std::fprintf(stderr, "%s: error: cannot create a WebGL 2 context\n", viewer.Step().name.c_str());
+        return 3;
     }
+    viewer.CreateDevice();
+    g_state = new WindowState(viewer, Clock(viewer.StartSeconds()));
+    g_state->window = window->Handle();
+    g_state->title = title;
+    // A page opened at a given moment (--frame or --time) starts paused there.
+    if (options.frame || options.seconds) g_state->clock.TogglePlay();
+    InstallCallbacks(*g_state);
+    emscripten_set_main_loop_arg(WebFrame, g_state, 0, 1);  // does not return
     return 0;
 }
 
+}  // namespace ase
+
+// What the page calls (web/step.js, through Module.ccall / Module._ase_*).
+extern "C" {
+
+// Opens another model (a path in the page's in-memory file system): the lesson's
+// Destroy, then its Init on the new file; the camera and grid fit the new model.
+// On bad input the error line goes to stderr, the previous model comes back, and
+// the result is 1.
+EMSCRIPTEN_KEEPALIVE int ase_open_model(const char* path) {
+    if (ase::g_state == nullptr) return 1;
+    ase::Viewer& viewer = ase::g_state->viewer;
+    const std::string previous = viewer.ModelPath();
+    try {
+        viewer.Reload(path);
+    } catch (const ase::InputError& e) {
+        ase::ReportError(e);
+        try {
+            viewer.Reload(previous);
+        } catch (const ase::InputError& again) {
+            ase::ReportError(again);
+        }
+        return 1;
+    }
+    ase::g_state->title = viewer.Step().name + " - " + ase::FileName(path);
+    ase::g_state->clock.Set(0);
+    return 0;
+}
+
+EMSCRIPTEN_KEEPALIVE void ase_set_playing(int playing) {
+    if (ase::g_state && ase::g_state->clock.Playing() != (playing != 0)) ase::g_state->clock.TogglePlay();
+}
+EMSCRIPTEN_KEEPALIVE int ase_playing() { return ase::g_state && ase::g_state->clock.Playing() ? 1 : 0; }
+// Shows frame N of the scene and pauses there.
+EMSCRIPTEN_KEEPALIVE void ase_set_frame(double frame) {
+    if (!ase::g_state) return;
+    ase::Viewer& viewer = ase::g_state->viewer;
+    ase::g_state->clock.Set((frame - viewer.FrameAt(0)) * viewer.SecondsPerFrame());
+    ase::g_state->clock.Step(0);  // pauses
+}
+EMSCRIPTEN_KEEPALIVE double ase_frame() {
+    return ase::g_state ? ase::g_state->viewer.FrameAt(ase::g_state->clock.Seconds()) : 0;
+}
+EMSCRIPTEN_KEEPALIVE double ase_first_frame() { return ase::g_state ? ase::g_state->viewer.FrameAt(0) : 0; }
+EMSCRIPTEN_KEEPALIVE double ase_last_frame() {
+    return ase::g_state ? ase::g_state->viewer.FrameAt(ase::g_state->viewer.LoopSeconds()) : 0;
+}
+EMSCRIPTEN_KEEPALIVE int ase_grid() { return ase::g_state && ase::g_state->viewer.showGrid ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE int ase_wireframe() { return ase::g_state && ase::g_state->viewer.wireframe ? 1 : 0; }
+// A key of the window's (a GLFW_KEY_... code), as if pressed: the page's buttons.
+EMSCRIPTEN_KEEPALIVE void ase_key(int key) {
+    if (ase::g_state) ase::OnKey(ase::g_state->window, key, 0, GLFW_PRESS, 0);
+}
+
+}  // extern "C"
+
+namespace ase {
+
+#endif  // __EMSCRIPTEN__
 }  // namespace ase

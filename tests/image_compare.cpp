@@ -1,11 +1,14 @@
 // tests/image_compare - the snapshot comparison as a command (common/image.h does the work).
 //
-//   image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact]
+//   image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact] [--max-fraction F]
 //       Prints the figures of CONVENTIONS.md section 4 and PASS or FAIL; exit 0 on PASS.
 //       --exact: any differing pixel fails (the determinism test).
+//       --max-fraction F: the share of pixels allowed over the tolerance (default 0.001;
+//       the browser test's rule, docs/web.md).
 //   image_compare --paint IN.png OUT.png
 //       Writes IN with a block painted over its middle: a deliberately wrong golden.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -34,14 +37,16 @@ int Paint(const std::string& in, const std::string& out) {
 int main(int argc, char** argv) {
     if (argc == 4 && std::strcmp(argv[1], "--paint") == 0) return Paint(argv[2], argv[3]);
     if (argc < 3) {
-        std::fprintf(stderr, "usage: image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact]\n"
+        std::fprintf(stderr, "usage: image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact] [--max-fraction F]\n"
                              "       image_compare --paint IN.png OUT.png\n");
         return 2;
     }
     std::string actualPath = argv[1], expectedPath = argv[2], diffPath;
     bool exact = false;
+    double maxFraction = ase::kSnapshotMaxFraction;
     for (int i = 3; i < argc; ++i) {
         if (std::strcmp(argv[i], "--exact") == 0) exact = true;
+        else if (std::strcmp(argv[i], "--max-fraction") == 0 && i + 1 < argc) maxFraction = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--diff") == 0 && i + 1 < argc) diffPath = argv[++i];
         else {
             std::fprintf(stderr, "image_compare: unknown argument %s\n", argv[i]);
@@ -58,7 +63,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const int tolerance = exact ? 0 : ase::kSnapshotTolerance;
-    const double maxFraction = exact ? 0.0 : ase::kSnapshotMaxFraction;
+    if (exact) maxFraction = 0.0;
     ase::ImageDiff diff = ase::CompareImages(actual, expected, tolerance);
     bool pass = diff.Passes(maxFraction);
     if (!diff.sameSize)

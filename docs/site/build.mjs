@@ -1,0 +1,277 @@
+// docs/site/build.mjs - the course as a static website (docs/site/build.sh runs it).
+//
+//   node docs/site/build.mjs OUT_DIR WEB_DIR
+//
+// OUT_DIR/index.html   the series: a card per step, then docs/index.md
+// OUT_DIR/STEP.html    a page per lesson: its screenshot (the golden), its live canvas
+//                      (the web build, WEB_DIR, copied to OUT_DIR/live/), the teacher's
+//                      notes (docs/STEP.md), the code diff against the step before
+//                      (docs/step-diff.sh) with syntax colour and line numbers
+// OUT_DIR/NAME.html    the other docs pages (conventions.md, ...)
+// OUT_DIR/repo/...     every other repository file a page links to: Markdown rendered,
+//                      code highlighted with line numbers, folders listed, images copied
+// Libraries (npm, web/package-lock.json): marked (Markdown), highlight.js (code),
+// diff2html (diffs); their browser files are copied into OUT_DIR/vendor/.
+import { spawnSync } from "node:child_process";
+import fs from "node:fs";
+import path from "node:path";
+import { createRequire } from "node:module";
+import { fileURLToPath } from "node:url";
+
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+const require = createRequire(path.join(repo, "web/package.json"));
+const { Marked } = require("marked");
+const hljs = require("highlight.js");
+
+const [outArg, webArg] = process.argv.slice(2);
+if (!outArg) { console.error("usage: build.mjs OUT_DIR [WEB_DIR]"); process.exit(2); }
+const out = path.resolve(outArg);
+const webDir = webArg ? path.resolve(webArg) : null;
+fs.rmSync(out, { recursive: true, force: true });
+fs.mkdirSync(out, { recursive: true });
+
+const escapeHtml = (s) => s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
+const exists = (p) => fs.existsSync(p);
+const rel = (fromPage, toFile) => {
+  const r = path.relative(path.dirname(fromPage), toFile).split(path.sep).join("/");
+  return r === "" ? path.basename(toFile) : r;
+};
+
+// --- The steps -------------------------------------------------------------------
+const steps = fs.readdirSync(path.join(repo, "steps")).filter((n) => /^asa\d+_/.test(n) &&
+  fs.statSync(path.join(repo, "steps", n)).isDirectory()).sort();
+const isViewer = (s) => /#include "common\/app\.h"/.test(fs.readFileSync(path.join(repo, "steps", s, "main.cpp"), "utf8"));
+const webSteps = webDir && exists(path.join(webDir, "steps.txt"))
+  ? fs.readFileSync(path.join(webDir, "steps.txt"), "utf8").split("\n").filter(Boolean) : [];
+const docsPages = fs.readdirSync(path.join(repo, "docs")).filter((n) => n.endsWith(".md"));
+
+// One line of "what it adds" per step, from the README's series table.
+const adds = {};
+for (const line of fs.readFileSync(path.join(repo, "README.md"), "utf8").split("\n")) {
+  const m = /^\|\s*\[?(asa\d+_\w+)\]?[^|]*\|\s*([\d.]+)\s*\|\s*(.*?)\s*\|\s*$/.exec(line);
+  if (m) adds[m[1]] = { lesson: m[2], what: m[3] };
+}
+
+// --- Where a repository file goes in the site ----------------------------------------
+// Docs pages are at the top; any other file or folder under repo/ (queued, made later).
+const queue = new Map();  // repo-relative path -> output file
+function siteFileFor(repoPath) {
+  const norm = repoPath.replace(/\/+$/, "");
+  if (/^docs\/[^/]+\.md$/.test(norm)) {
+    return path.join(out, path.basename(norm, ".md") === "index" ? "index.html" : path.basename(norm, ".md") + ".html");
+  }
+  const abs = path.join(repo, norm);
+  if (!exists(abs)) return null;
+  let target;
+  if (fs.statSync(abs).isDirectory()) target = path.join(out, "repo", norm, "index.html");
+  else if (/\.(png|jpe?g|gif|bmp|svg)$/i.test(norm)) target = path.join(out, "repo", norm);
+  else target = path.join(out, "repo", norm + ".html");
+  if (!queue.has(norm)) queue.set(norm, target);
+  return target;
+}
+
+// Markdown with its links rewritten to the site.
+const broken = [];
+function renderMarkdown(text, sourceRepoPath, pageFile, { skipImage } = {}) {
+  const marked = new Marked({ gfm: true });
+  marked.use({
+    walkTokens(token) {
+      if (token.type !== "link" && token.type !== "image") return;
+      const href = token.href;
+      if (/^(https?:|mailto:|#)/.test(href)) return;
+      const [p, anchor] = href.split("#");
+      const repoPath = path.posix.normalize(path.posix.join(path.posix.dirname(sourceRepoPath), decodeURI(p)));
+      if (token.type === "image" && skipImage && repoPath === skipImage) { token.type = "text"; token.text = ""; token.raw = ""; return; }
+      const target = repoPath.startsWith("..") ? null : siteFileFor(repoPath);
+      if (!target) { broken.push(`${sourceRepoPath}: ${href}`); return; }
+      token.href = rel(pageFile, target) + (anchor ? "#" + anchor : "");
+    },
+  });
+  marked.use({ renderer: { code({ text: code, lang }) {
+    const language = lang && hljs.getLanguage(lang) ? lang : null;
+    const html = language ? hljs.highlight(code, { language }).value : escapeHtml(code);
+    return `<pre><code class="hljs${language ? " language-" + language : ""}">${html}</code></pre>\n`;
+  } } });
+  return marked.parse(text);
+}
+
+// --- Page frame ----------------------------------------------------------------------
+function page(file, title, body, { head = "", scripts = "" } = {}) {
+  const css = rel(file, path.join(out, "site.css"));
+  const hl = rel(file, path.join(out, "vendor/github.min.css"));
+  const home = rel(file, path.join(out, "index.html"));
+  fs.mkdirSync(path.dirname(file), { recursive: true });
+  fs.writeFileSync(file, `<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>${escapeHtml(title)}</title>
+<link rel="icon" href="data:,">
+<link rel="stylesheet" href="${hl}">
+${head}<link rel="stylesheet" href="${css}">
+</head>
+<body>
+<header class="site"><a href="${home}">ase-lessons</a> <span>3ds Max ASE files, read and drawn, one lesson at a time</span></header>
+<main>
+${body}
+</main>
+${scripts}</body>
+</html>
+`);
+}
+
+function codeListing(text, language) {
+  const lines = text.replace(/\n$/, "").split("\n");
+  const html = language && hljs.getLanguage(language) ? hljs.highlight(text.replace(/\n$/, ""), { language }).value
+    : escapeHtml(text.replace(/\n$/, ""));
+  const numbers = lines.map((_, i) => i + 1).join("\n");
+  return `<div class="listing"><pre class="ln" aria-hidden="true">${numbers}</pre><pre><code class="hljs">${html}</code></pre></div>`;
+}
+const languageOf = (name) => ({ ".cpp": "cpp", ".h": "cpp", ".c": "c", ".sh": "bash", ".py": "python", ".js": "javascript",
+  ".mjs": "javascript", ".txt": "plaintext", ".cmake": "cmake", ".json": "json", ".html": "xml", ".css": "css",
+  ".ase": "plaintext" })[path.extname(name).toLowerCase()] || (name === "CMakeLists.txt" ? "cmake" : "plaintext");
+
+// --- Vendored browser files ------------------------------------------------------------
+const vendor = path.join(out, "vendor");
+fs.mkdirSync(vendor, { recursive: true });
+const nm = path.join(repo, "web/node_modules");
+fs.copyFileSync(path.join(nm, "highlight.js/styles/github.min.css"), path.join(vendor, "github.min.css"));
+fs.copyFileSync(path.join(nm, "diff2html/bundles/css/diff2html.min.css"), path.join(vendor, "diff2html.min.css"));
+fs.copyFileSync(path.join(nm, "diff2html/bundles/js/diff2html-ui.min.js"), path.join(vendor, "diff2html-ui.min.js"));
+fs.copyFileSync(path.join(repo, "docs/site/site.css"), path.join(out, "site.css"));
+fs.copyFileSync(path.join(repo, "docs/site/diff.js"), path.join(out, "diff.js"));
+if (webDir) fs.cpSync(webDir, path.join(out, "live"), { recursive: true });
+
+// --- The lesson pages ------------------------------------------------------------------
+function stepDiff(step, index) {
+  if (index > 0) {
+    const r = spawnSync("bash", [path.join(repo, "docs/step-diff.sh"), step], { encoding: "utf8", maxBuffer: 64 << 20 });
+    if (r.status !== 0) throw new Error(`docs/step-diff.sh ${step}: ${r.stderr}`);
+    return { text: r.stdout, from: steps[index - 1] };
+  }
+  // The first step: its whole code, as a diff against nothing.
+  const empty = fs.mkdtempSync(path.join(out, ".empty-"));
+  const r = spawnSync("diff", ["-ruN", "--exclude=README.md", empty, path.join(repo, "steps", step)], { encoding: "utf8" });
+  fs.rmSync(empty, { recursive: true });
+  const text = r.stdout.split(empty).join("/dev/null").split(path.join(repo, "steps") + "/").join("")
+    .replace(/^(---|\+\+\+) ([^\t]*)\t.*$/gm, "$1 $2");
+  return { text, from: null };
+}
+
+for (const [i, step] of steps.entries()) {
+  const file = path.join(out, step + ".html");
+  const docPath = `docs/${step}.md`;
+  const info = adds[step] || { lesson: "", what: "" };
+  const viewer = isViewer(step);
+  const golden = `tests/golden/${step}/default.${viewer ? "png" : "txt"}`;
+  const nav = `<nav class="steps">${i > 0 ? `<a href="${steps[i - 1]}.html" rel="prev">← ${steps[i - 1]}</a>` : "<span></span>"}
+  <a href="index.html">the series</a>
+  ${i + 1 < steps.length ? `<a href="${steps[i + 1]}.html" rel="next">${steps[i + 1]} →</a>` : "<span></span>"}</nav>`;
+  let panel;
+  if (viewer) {
+    const img = siteFileFor(golden);
+    const live = webSteps.includes(step)
+      ? `<figure class="live"><iframe src="live/${step}/?size=480x360" title="${step} running in the browser" width="520" height="500"></iframe>
+  <figcaption>Live: the step's own code, built for WebGL 2. Drag to orbit, G grid, F wireframe, Space play/pause. <a href="live/${step}/">Open it full page</a> (open your own ASE file there).</figcaption></figure>`
+      : `<p class="note">(No web build was found when this site was built: run <code>cmake --build --preset web</code>.)</p>`;
+    panel = `<section class="panel"><figure class="golden"><img src="${rel(file, img)}" width="480" height="360" alt="${step}: the golden picture">
+  <figcaption>The screenshot: <code>${golden}</code>, rendered headless and checked by the snapshot test.</figcaption></figure>
+  ${live}</section>`;
+  } else {
+    const txt = fs.readFileSync(path.join(repo, golden), "utf8");
+    const shown = txt.split("\n").slice(0, 40).join("\n");
+    panel = `<section class="panel"><figure class="output"><pre>${escapeHtml(shown)}${txt.split("\n").length > 41 ? "\n…" : ""}</pre>
+  <figcaption>What the step prints for its lesson model: <a href="${rel(file, siteFileFor(golden))}"><code>${golden}</code></a> (a text step: no window).</figcaption></figure></section>`;
+  }
+  const notes = exists(path.join(repo, docPath))
+    ? renderMarkdown(fs.readFileSync(path.join(repo, docPath), "utf8"), docPath, file, { skipImage: golden })
+    : `<h1>${step}</h1><p>(No teacher's page docs/${step}.md yet.)</p>`;
+  const diff = stepDiff(step, i);
+  const diffTitle = diff.from ? `The code: ${step} against ${diff.from}` : `The code: all of ${step} (the first step)`;
+  const body = `${nav}
+<p class="lesson-line">Lesson ${escapeHtml(info.lesson)}: ${renderMarkdown(info.what, "README.md", file).replace(/^<p>|<\/p>\s*$/g, "")}</p>
+${panel}
+<article class="notes">
+${notes}
+</article>
+<section class="diff">
+<h2 id="diff">${diffTitle}</h2>
+<p>The output of <code>bash docs/step-diff.sh ${step}</code>${diff.from ? "" : " (here against an empty folder)"}: every step is the one before plus its lesson, so this is the lesson.</p>
+<script type="application/json" id="diff-data">${JSON.stringify(diff.text).replace(/</g, "\\u003c")}</script>
+<div id="diff-view"></div>
+</section>
+${nav}`;
+  page(file, `${step} - ase-lessons`, body, {
+    head: `<link rel="stylesheet" href="vendor/diff2html.min.css">\n`,
+    scripts: `<script src="vendor/diff2html-ui.min.js"></script>\n<script src="diff.js"></script>\n`,
+  });
+}
+
+// --- The other docs pages, the index ----------------------------------------------------
+for (const name of docsPages) {
+  const step = path.basename(name, ".md");
+  if (steps.includes(step)) continue;
+  const file = siteFileFor(`docs/${name}`);
+  let body = renderMarkdown(fs.readFileSync(path.join(repo, "docs", name), "utf8"), `docs/${name}`, file);
+  if (name === "index.md") {
+    const cards = steps.map((s) => {
+      const thumb = isViewer(s) ? `<img src="${rel(file, siteFileFor(`tests/golden/${s}/default.png`))}" width="240" height="180" alt="${s}">`
+        : `<pre class="thumb">${escapeHtml(fs.readFileSync(path.join(repo, `tests/golden/${s}/default.txt`), "utf8").split("\n").slice(0, 9).join("\n"))}</pre>`;
+      const a = adds[s] || { lesson: "", what: "" };
+      return `<li><a href="${s}.html">${thumb}<strong>${a.lesson} ${s}</strong></a><span>${renderMarkdown(a.what, "README.md", file).replace(/^<p>|<\/p>\s*$/g, "")}</span></li>`;
+    }).join("\n");
+    body = `<h1>The course</h1>
+<p>A lesson series that reads 3ds Max ASE files and draws what they hold, ported from a Direct3D 9 course to OpenGL. Each lesson page shows the step's picture, runs the step in your browser, gives the teacher's notes and the code the lesson adds.</p>
+<ol class="cards">
+${cards}
+</ol>
+${body}`;
+  }
+  page(file, `${name === "index.md" ? "ase-lessons for teachers" : path.basename(name, ".md")} - ase-lessons`, body);
+}
+
+// --- Repository files the pages link to (and the files those link to) ----------------------
+const made = new Set();
+while ([...queue.keys()].some((k) => !made.has(k))) {
+  for (const [repoPath, file] of [...queue.entries()]) {
+    if (made.has(repoPath)) continue;
+    made.add(repoPath);
+    const abs = path.join(repo, repoPath);
+    if (fs.statSync(abs).isDirectory()) {
+      const entries = fs.readdirSync(abs).filter((n) => !n.startsWith(".")).sort();
+      const items = entries.map((n) => {
+        const target = siteFileFor(`${repoPath}/${n}`);
+        return `<li><a href="${rel(file, target)}">${escapeHtml(n)}${fs.statSync(path.join(abs, n)).isDirectory() ? "/" : ""}</a></li>`;
+      }).join("\n");
+      const readme = entries.includes("README.md")
+        ? `<article class="readme">${renderMarkdown(fs.readFileSync(path.join(abs, "README.md"), "utf8"), `${repoPath}/README.md`, file)}</article>` : "";
+      page(file, `${repoPath}/ - ase-lessons`, `<h1><code>${escapeHtml(repoPath)}/</code></h1><ul class="files">${items}</ul>${readme}`);
+    } else if (/\.(png|jpe?g|gif|bmp|svg)$/i.test(repoPath)) {
+      fs.mkdirSync(path.dirname(file), { recursive: true });
+      fs.copyFileSync(abs, file);
+    } else if (repoPath.endsWith(".md")) {
+      page(file, `${repoPath} - ase-lessons`, renderMarkdown(fs.readFileSync(abs, "utf8"), repoPath, file));
+    } else {
+      const size = fs.statSync(abs).size;
+      const text = size > 400000 ? fs.readFileSync(abs, "utf8").slice(0, 400000) + "\n… (cut: the file has " + size + " bytes)\n"
+        : fs.readFileSync(abs, "utf8");
+      page(file, `${repoPath} - ase-lessons`, `<h1><code>${escapeHtml(repoPath)}</code></h1>${codeListing(text, languageOf(repoPath))}`);
+    }
+  }
+}
+
+if (broken.length) {
+  console.error("links to files that do not exist:\n  " + broken.join("\n  "));
+  process.exit(1);
+}
+const pages = [];
+(function walk(d) {
+  for (const n of fs.readdirSync(d)) {
+    const p = path.join(d, n);
+    if (fs.statSync(p).isDirectory()) { if (n !== "live" && n !== "vendor") walk(p); }
+    else if (n.endsWith(".html")) pages.push(path.relative(out, p));
+  }
+})(out);
+fs.writeFileSync(path.join(out, "pages.txt"), pages.sort().join("\n") + "\n");
+console.log(`site: ${pages.length} pages in ${out} (${steps.length} lessons${webDir ? ", live canvases from " + webDir : ""})`);
