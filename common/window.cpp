@@ -19,6 +19,7 @@
 #endif
 
 #include "common/error.h"
+#include "common/model_path.h"
 #include "common/viewer.h"
 
 namespace ase {
@@ -272,8 +273,9 @@ EMSCRIPTEN_KEEPALIVE int ase_open_model(const char* path) {
         ase::ReportError(e);
         try {
             viewer.Reload(previous);
-        } catch (const ase::InputError& again) {
+        } catch (const ase::InputError& again) {  // gone or changed: the lesson model, then
             ase::ReportError(again);
+            viewer.Reload(ase::ResolveModelPath("", viewer.Step().defaultModel));
         }
         return 1;
     }

@@ -19,11 +19,17 @@
   if (params.has("frame")) args.push("--frame", params.get("frame"));
   if (params.has("time")) args.push("--time", params.get("time"));
 
+  // embed=1: only the canvas and the timeline (a lesson page of the course site shows it).
+  if (params.has("embed")) document.body.classList.add("embed");
+
   window.aseReady = false;
   window.aseFrames = 0;
   window.aseLog = { stdout: [], stderr: [] };
   const captures = [];
-  window.aseCapture = () => new Promise((resolve) => captures.push(resolve));
+  window.aseCapture = () => new Promise((resolve, reject) => {
+    captures.push(resolve);
+    setTimeout(() => reject(new Error("no frame drawn within 20 s")), 20000);
+  });
 
   function showLog(line) {
     log.hidden = false;
@@ -37,6 +43,7 @@
   const GLFW_KEY = { G: 71, F: 70, R: 82, P: 80, SPACE: 32 };
   let api = null;  // the exported functions, once the runtime is up
   let dragging = false;
+  let uploads = 0;
 
   function updateTimeline() {
     const first = api.firstFrame(), last = api.lastFrame(), frame = api.frame();
@@ -120,10 +127,12 @@
     const ase = files.find((f) => /\.ase$/i.test(f.name));
     if (!api) return;
     if (!ase) { setStatus("choose an .ASE file (and its textures)", true); return; }
+    // A folder per choice: the model shown now stays readable until the new one has loaded.
     const FS = window.Module.FS;
-    const dir = "/upload";
-    try { FS.mkdir(dir); } catch (e) { /* already there */ }
-    for (const name of FS.readdir(dir)) if (name !== "." && name !== "..") FS.unlink(dir + "/" + name);
+    uploads++;
+    const dir = "/upload/" + uploads;
+    try { FS.mkdir("/upload"); } catch (e) { /* already there */ }
+    FS.mkdir(dir);
     for (const f of files) FS.writeFile(dir + "/" + f.name, new Uint8Array(await f.arrayBuffer()));
     log.hidden = true;
     log.textContent = "";

@@ -72,7 +72,7 @@ function siteFileFor(repoPath) {
 
 // Markdown with its links rewritten to the site.
 const broken = [];
-function renderMarkdown(text, sourceRepoPath, pageFile, { skipImage } = {}) {
+function renderMarkdown(text, sourceRepoPath, pageFile) {
   const marked = new Marked({ gfm: true });
   marked.use({
     walkTokens(token) {
@@ -81,7 +81,6 @@ function renderMarkdown(text, sourceRepoPath, pageFile, { skipImage } = {}) {
       if (/^(https?:|mailto:|#)/.test(href)) return;
       const [p, anchor] = href.split("#");
       const repoPath = path.posix.normalize(path.posix.join(path.posix.dirname(sourceRepoPath), decodeURI(p)));
-      if (token.type === "image" && skipImage && repoPath === skipImage) { token.type = "text"; token.text = ""; token.raw = ""; return; }
       const target = repoPath.startsWith("..") ? null : siteFileFor(repoPath);
       if (!target) { broken.push(`${sourceRepoPath}: ${href}`); return; }
       token.href = rel(pageFile, target) + (anchor ? "#" + anchor : "");
@@ -148,14 +147,17 @@ function stepDiff(step, index) {
   if (index > 0) {
     const r = spawnSync("bash", [path.join(repo, "docs/step-diff.sh"), step], { encoding: "utf8", maxBuffer: 64 << 20 });
     if (r.status !== 0) throw new Error(`docs/step-diff.sh ${step}: ${r.stderr}`);
-    return { text: r.stdout, from: steps[index - 1] };
+    // "--- asa04_viewer_basic/main.cpp" -> "--- a/main.cpp": the file names stay the same.
+    const text = r.stdout.replace(/^(---|\+\+\+) asa\d+_\w+\//gm, (m, sign) => `${sign} ${sign === "---" ? "a" : "b"}/`)
+      .replace(/^diff -ruN --exclude=README\.md (asa\d+_\w+)\/(\S+) (asa\d+_\w+)\/(\S+)$/gm, "diff -ruN a/$2 b/$4");
+    return { text, from: steps[index - 1] };
   }
   // The first step: its whole code, as a diff against nothing.
   const empty = fs.mkdtempSync(path.join(out, ".empty-"));
   const r = spawnSync("diff", ["-ruN", "--exclude=README.md", empty, path.join(repo, "steps", step)], { encoding: "utf8" });
   fs.rmSync(empty, { recursive: true });
-  const text = r.stdout.split(empty).join("/dev/null").split(path.join(repo, "steps") + "/").join("")
-    .replace(/^(---|\+\+\+) ([^\t]*)\t.*$/gm, "$1 $2");
+  const text = r.stdout.split(empty + "/").join("a/").split(path.join(repo, "steps", step) + "/").join("b/")
+    .replace(/^(---|\+\+\+) ([^\t]*)\t.*$/gm, "$1 $2").replace(/^--- a\/\S+$/gm, "--- /dev/null");
   return { text, from: null };
 }
 
@@ -172,7 +174,7 @@ for (const [i, step] of steps.entries()) {
   if (viewer) {
     const img = siteFileFor(golden);
     const live = webSteps.includes(step)
-      ? `<figure class="live"><iframe src="live/${step}/?size=480x360" title="${step} running in the browser" width="520" height="500"></iframe>
+      ? `<figure class="live"><iframe src="live/${step}/?size=480x360&embed=1" title="${step} running in the browser" width="500" height="440"></iframe>
   <figcaption>Live: the step's own code, built for WebGL 2. Drag to orbit, G grid, F wireframe, Space play/pause. <a href="live/${step}/">Open it full page</a> (open your own ASE file there).</figcaption></figure>`
       : `<p class="note">(No web build was found when this site was built: run <code>cmake --build --preset web</code>.)</p>`;
     panel = `<section class="panel"><figure class="golden"><img src="${rel(file, img)}" width="480" height="360" alt="${step}: the golden picture">
@@ -184,8 +186,11 @@ for (const [i, step] of steps.entries()) {
     panel = `<section class="panel"><figure class="output"><pre>${escapeHtml(shown)}${txt.split("\n").length > 41 ? "\n…" : ""}</pre>
   <figcaption>What the step prints for its lesson model: <a href="${rel(file, siteFileFor(golden))}"><code>${golden}</code></a> (a text step: no window).</figcaption></figure></section>`;
   }
-  const notes = exists(path.join(repo, docPath))
-    ? renderMarkdown(fs.readFileSync(path.join(repo, docPath), "utf8"), docPath, file, { skipImage: golden })
+  // The notes without their own copy of the screenshot (the panel above shows it).
+  const noteText = exists(path.join(repo, docPath)) ? fs.readFileSync(path.join(repo, docPath), "utf8")
+    .split("\n").filter((l) => !l.includes(`](../${golden})`) || !/^\s*!\[/.test(l)).join("\n") : "";
+  const notes = noteText
+    ? renderMarkdown(noteText, docPath, file)
     : `<h1>${step}</h1><p>(No teacher's page docs/${step}.md yet.)</p>`;
   const diff = stepDiff(step, i);
   const diffTitle = diff.from ? `The code: ${step} against ${diff.from}` : `The code: all of ${step} (the first step)`;

@@ -130,19 +130,30 @@ try {
     const opened = await page.evaluate(() => window.aseOpened.result);
     const torus = await capture(page, path.join(outDir, "interact-5-torus.png"));
     check(opened === 0 && torus !== before, `${interactive}: the file picker opens asa00_torus.ASE (result ${opened})`);
-    const torusGolden = path.join(goldenDir, interactive, "torus.png");
-    if (fs.existsSync(torusGolden)) {
-      const t = compare(path.join(outDir, "interact-5-torus.png"), torusGolden, path.join(outDir, "interact-5-diff.png"));
-      check(t.pass, `${interactive}: the opened torus against ${path.relative(repo, torusGolden)}: ${t.text}`);
+    // A textured export of the corpus with its two bitmaps, against the desktop's golden.
+    const corpus = process.env.ASE_CORPUS_DIR || path.join(repo, "../shared/corpus");
+    const palm = path.join(corpus, "WGA2OutdoorsEditor/Data/Source/Terrain/Objects");
+    let last = torus;
+    if (interactive === "asa13_texture" && fs.existsSync(palm)) {
+      await page.setInputFiles("#file", ["palmtree.ASE", "TREETRNK.jpg", "palmfrnd.jpg"].map((f) => path.join(palm, f)));
+      await page.waitForFunction(() => window.aseOpened.name === "palmtree.ASE");
+      const file = path.join(outDir, "interact-5b-palmtree.png");
+      last = await capture(page, file);
+      const t = compare(file, path.join(goldenDir, interactive, "palmtree.png"), path.join(outDir, "interact-5b-diff.png"));
+      check(t.pass, `${interactive}: palmtree.ASE with its textures through the file picker, against palmtree.png: ${t.text}`);
+    } else {
+      console.log(`SKIP: the textured file through the picker (no corpus at ${corpus})`);
     }
     const broken = path.join(repo, "tests/malformed/face_index_out_of_range.ASE");
     await page.setInputFiles("#file", broken);
     await page.waitForFunction(() => window.aseOpened.name === "face_index_out_of_range.ASE");
     const refused = await page.evaluate(() => ({ result: window.aseOpened.result, log: document.getElementById("log").textContent }));
     const after = await capture(page, path.join(outDir, "interact-6-after-broken.png"));
-    check(refused.result === 1 && /error: \*MESH_FACE/.test(refused.log) && after === torus,
-      `${interactive}: a broken file is refused with its error line (${refused.log.trim()}) and the torus stays`);
+    check(refused.result === 1 && /error: \*MESH_FACE/.test(refused.log) && after === last,
+      `${interactive}: a broken file is refused with its error line (${refused.log.trim()}) and the previous model stays`);
     const real = problems.filter((p) => !/face_index_out_of_range/.test(p));
+    const stderr = (await page.evaluate(() => window.aseLog.stderr)).filter((l) => !/face_index_out_of_range|warning:/.test(l));
+    for (const line of stderr) real.push("stderr: " + line);
     check(real.length === 0, `${interactive}: interaction with no console error${real.length ? ": " + real.join("; ") : ""}`);
     await page.close();
   }
