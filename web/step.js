@@ -54,7 +54,7 @@
     slider.min = first;
     slider.max = animated ? last : first + 1;
     if (!dragging) slider.value = frame;
-    $("frame-label").textContent = "frame " + frame.toFixed(1) + (animated ? " of " + last : " (a still scene)");
+    $("frame-label").textContent = animated ? "frame " + frame.toFixed(1) + " of " + last : "a still scene";
     $("play").textContent = api.playing() ? "Pause" : "Play";
     $("grid").setAttribute("aria-pressed", api.grid() ? "true" : "false");
     $("wire").setAttribute("aria-pressed", api.wireframe() ? "true" : "false");

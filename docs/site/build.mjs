@@ -174,7 +174,7 @@ for (const [i, step] of steps.entries()) {
   if (viewer) {
     const img = siteFileFor(golden);
     const live = webSteps.includes(step)
-      ? `<figure class="live"><iframe src="live/${step}/?size=480x360&embed=1" title="${step} running in the browser" width="500" height="440"></iframe>
+      ? `<figure class="live"><iframe src="live/${step}/?size=480x360&embed=1" title="${step} running in the browser" width="500" height="480"></iframe>
   <figcaption>Live: the step's own code, built for WebGL 2. Drag to orbit, G grid, F wireframe, Space play/pause. <a href="live/${step}/">Open it full page</a> (open your own ASE file there).</figcaption></figure>`
       : `<p class="note">(No web build was found when this site was built: run <code>cmake --build --preset web</code>.)</p>`;
     panel = `<section class="panel"><figure class="golden"><img src="${rel(file, img)}" width="480" height="360" alt="${step}: the golden picture">
