@@ -19,6 +19,12 @@ out vec3 vColor;
 void main() {
     vColor = aColor;
     gl_Position = uViewProj * vec4(aPosition, 1.0);
+    // The grid lies in the plane y = 0, where models have faces (a base, a floor, the
+    // bottom edge of a wall). Pushed back by a fixed depth (4e-5 of the depth range, a
+    // few hundred steps of a 24-bit depth buffer), a line never ties with such a face:
+    // the face always wins, on every rasteriser (llvmpipe and the browser's SwiftShader
+    // broke the tie differently).
+    gl_Position.z += 4e-5 * gl_Position.w;
 }
 )";
 

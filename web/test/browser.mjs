@@ -25,9 +25,10 @@ if (!outDir) {
   process.exit(2);
 }
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
-// The browser rule: the desktop tolerance (4/255 a channel) and a larger share of
-// pixels, measured (docs/web.md): grid lines rasterised a pixel apart by SwiftShader.
-const MAX_FRACTION = process.env.ASE_WEB_MAX_FRACTION || "0.003";
+// The browser rule (docs/web.md): the desktop's tolerance, 4/255 a channel, and at most
+// 0.25 % of the pixels over it (the desktop allows 0.1 %). Measured: 0.058 % to 0.228 %,
+// all on grid lines that SwiftShader rasterises a pixel away from llvmpipe.
+const MAX_FRACTION = process.env.ASE_WEB_MAX_FRACTION || "0.0025";
 const chromiumPath = process.env.ASE_CHROMIUM || "/usr/bin/chromium";
 fs.mkdirSync(outDir, { recursive: true });
 
