@@ -114,6 +114,12 @@ try {
     await page.keyboard.press("g");
     const gridAgain = await capture(page, path.join(outDir, "interact-2-grid-again.png"));
     check(gridAgain === before, `${interactive}: G again shows the same picture as before`);
+    await page.keyboard.press("f");
+    const wire = await capture(page, path.join(outDir, "interact-2b-wireframe.png"));
+    check(wire !== before && (await page.evaluate(() => Module._ase_wireframe())) === 1,
+      `${interactive}: F draws the wireframe (the edges as lines; pixels change)`);
+    await page.keyboard.press("f");
+    check((await capture(page, path.join(outDir, "interact-2c-filled.png"))) === before, `${interactive}: F again fills the faces`);
     const box = await page.locator("#canvas").boundingBox();
     await page.mouse.move(box.x + 240, box.y + 180);
     await page.mouse.down();
