@@ -81,7 +81,8 @@ function renderMarkdown(text, sourceRepoPath, pageFile) {
       if (/^(https?:|mailto:|#)/.test(href)) return;
       const [p, anchor] = href.split("#");
       const repoPath = path.posix.normalize(path.posix.join(path.posix.dirname(sourceRepoPath), decodeURI(p)));
-      const target = repoPath.startsWith("..") ? null : siteFileFor(repoPath);
+      const target = repoPath.startsWith("..") ? null
+        : repoPath.startsWith("build-site/") ? path.join(out, repoPath.slice("build-site/".length)) : siteFileFor(repoPath);
       if (!target) { broken.push(`${sourceRepoPath}: ${href}`); return; }
       token.href = rel(pageFile, target) + (anchor ? "#" + anchor : "");
     },
@@ -213,6 +214,11 @@ ${nav}`;
   });
 }
 
+const firstHeading = (name) => {
+  const m = /^#\s+(.*)$/m.exec(fs.readFileSync(path.join(repo, "docs", name), "utf8"));
+  return m ? m[1].replace(/`/g, "") : path.basename(name, ".md");
+};
+
 // --- The other docs pages, the index ----------------------------------------------------
 for (const name of docsPages) {
   const step = path.basename(name, ".md");
@@ -231,6 +237,8 @@ for (const name of docsPages) {
 <ol class="cards">
 ${cards}
 </ol>
+<p>More pages: ${docsPages.filter((n) => n !== "index.md" && !steps.includes(path.basename(n, ".md")))
+    .map((n) => `<a href="${path.basename(n, ".md")}.html">${escapeHtml(firstHeading(n))}</a>`).join(" · ")}.</p>
 ${body}`;
   }
   page(file, `${name === "index.md" ? "ase-lessons for teachers" : path.basename(name, ".md")} - ase-lessons`, body);
