@@ -6,7 +6,8 @@
 // console error (in the page or its live canvas), an uncaught exception, a failed
 // request, an image that does not load, or a link to a file of the site that is not
 // there. A lesson page's live canvas must draw its first frame. A screenshot of each
-// page (its first 2400 pixels) goes to SITE_DIR/screenshots/.
+// page (the first 2400 pixels; one screen of a repository file's page) goes to
+// SITE_DIR/screenshots/.
 import { createRequire } from "node:module";
 import fs from "node:fs";
 import path from "node:path";
@@ -32,13 +33,15 @@ const browser = await chromium.launch({
 let failures = 0;
 const links = new Map();  // URL -> a page that links to it
 try {
+  // One tab for every page (a new tab each time costs more than the page itself).
+  const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+  let problems = [];
+  page.on("console", (m) => { if (m.type() === "error") problems.push("console error: " + m.text()); });
+  page.on("pageerror", (e) => problems.push("page error: " + e.message));
+  page.on("requestfailed", (r) => problems.push("request failed: " + r.url()));
+  page.on("response", (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
   for (const name of pages) {
-    const problems = [];
-    const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
-    page.on("console", (m) => { if (m.type() === "error") problems.push("console error: " + m.text()); });
-    page.on("pageerror", (e) => problems.push("page error: " + e.message));
-    page.on("requestfailed", (r) => problems.push("request failed: " + r.url()));
-    page.on("response", (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+    problems = [];
     await page.goto(base + name, { waitUntil: "load" });
     // A live canvas: wait for its first frame.
     for (const frame of page.frames()) {
@@ -59,9 +62,10 @@ try {
     if (found.diff === 0) problems.push("the code diff shows no file");
     if (found.diff > 0 && found.highlighted === 0) problems.push("the code diff has no syntax colour");
     for (const l of found.links) if (l.startsWith(base)) { const u = l.split("#")[0]; if (!links.has(u)) links.set(u, name); }
+    // The site's own pages down to 2400 pixels; the repository's files (code listings) one screen.
+    const height = name.startsWith("repo/") ? 900 : Math.min(2400, await page.evaluate(() => document.body.scrollHeight));
     await page.screenshot({ path: path.join(shots, name.replace(/\//g, "__").replace(/\.html$/, ".png")),
-      fullPage: true, clip: { x: 0, y: 0, width: 1200, height: Math.min(2400, await page.evaluate(() => document.body.scrollHeight)) } });
-    await page.close();
+      fullPage: true, clip: { x: 0, y: 0, width: 1200, height } });
     if (problems.length) failures++;
     console.log(`${problems.length ? "FAIL" : "PASS"}: ${name}${found.diff > 0 ? ` (diff of ${found.diff} files)` : ""}${problems.length ? "\n  " + problems.join("\n  ") : ""}`);
   }

@@ -54,7 +54,7 @@ function savePng(dataUrl, file) {
 
 // Opens a page and watches it: console errors, page errors, failed requests.
 async function openPage(browser, url, problems) {
-  const page = await browser.newPage({ viewport: { width: 1000, height: 800 } });
+  const page = await browser.newPage({ viewport: { width: 1000, height: 800 }, acceptDownloads: true });
   page.on("console", (m) => { if (m.type() === "error") problems.push("console error: " + m.text()); });
   page.on("pageerror", (e) => problems.push("page error: " + e.message));
   page.on("requestfailed", (r) => problems.push("request failed: " + r.url() + " " + (r.failure() || {}).errorText));
@@ -130,6 +130,14 @@ try {
     await page.keyboard.press("r");
     const reset = await capture(page, path.join(outDir, "interact-4-reset.png"));
     check(reset === before, `${interactive}: R resets the camera (the first picture again)`);
+
+    // The screenshot button: a PNG download of the canvas, named as the desktop names it.
+    const [download] = await Promise.all([page.waitForEvent("download"), page.click("#shot")]);
+    const shotFile = path.join(outDir, "interact-4b-" + download.suggestedFilename());
+    await download.saveAs(shotFile);
+    const shot = compare(shotFile, path.join(outDir, "interact-4-reset.png"), path.join(outDir, "interact-4b-diff.png"), 0);
+    check(download.suggestedFilename() === `${interactive}-1.png` && shot.pass,
+      `${interactive}: the Screenshot button downloads ${download.suggestedFilename()}, the picture on the canvas (${shot.text})`);
 
     // The file picker: a model of the repository that is not this step's, then a broken file.
     await page.setInputFiles("#file", path.join(repo, "models/asa00_torus.ASE"));
