@@ -4,10 +4,19 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string_view>
 
 namespace ase {
+
+std::optional<double> ToNumber(std::string_view text) {
+    double value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
 namespace {
 
 // Walks argv; flags take their value from the next argument.
@@ -28,11 +37,9 @@ private:
 };
 
 double ParseNumber(std::string_view flag, std::string_view text) {
-    double value = 0;
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0)
-        throw UsageError(std::string(flag) + " wants a number >= 0, not '" + std::string(text) + "'");
-    return value;
+    std::optional<double> value = ToNumber(text);
+    if (!value || *value < 0) throw UsageError(std::string(flag) + " wants a number >= 0, not '" + std::string(text) + "'");
+    return *value;
 }
 
 void ParseSize(std::string_view text, int& width, int& height) {
@@ -67,6 +74,13 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
         }
         if (a == "--help" || a == "-h") o.help = true;
         else if (a == "--headless") o.headless = true;
+        else if (a == "--backend") {
+            std::string_view name = args.Value(a);
+            std::optional<HeadlessBackend> backend = ParseHeadlessBackend(name);
+            if (!backend) throw UsageError("--backend wants osmesa, egl or auto, not '" + std::string(name) + "'");
+            o.backend = *backend;
+            o.headless = true;
+        }
         else if (a == "--load-only") o.loadOnly = true;
         else if (a == "--screenshot") {
             o.screenshot = std::string(args.Value(a));
@@ -86,6 +100,30 @@ ViewerOptions ParseViewerOptions(int argc, const char* const* argv, const std::v
     return o;
 }
 
+std::optional<HeadlessBackend> ParseHeadlessBackend(std::string_view name) {
+    if (name == "osmesa") return HeadlessBackend::OsMesa;
+    if (name == "egl") return HeadlessBackend::Egl;
+    if (name == "auto") return HeadlessBackend::Auto;
+    return std::nullopt;
+}
+
+HeadlessBackend ResolveHeadlessBackend(HeadlessBackend given) {
+    if (given != HeadlessBackend::Unset) return given;
+    const char* value = std::getenv("ASE_HEADLESS_BACKEND");
+    if (value == nullptr || *value == '\0') return HeadlessBackend::Auto;
+    std::optional<HeadlessBackend> backend = ParseHeadlessBackend(value);
+    if (!backend) throw UsageError(std::string("ASE_HEADLESS_BACKEND wants osmesa, egl or auto, not '") + value + "'");
+    return *backend;
+}
+
+const char* HeadlessBackendName(HeadlessBackend backend) {
+    switch (backend) {
+    case HeadlessBackend::OsMesa: return "osmesa";
+    case HeadlessBackend::Egl: return "egl";
+    default: return "auto";
+    }
+}
+
 TextOptions ParseTextOptions(int argc, const char* const* argv) {
     TextOptions o;
     ArgCursor args(argc, argv);
@@ -99,7 +137,7 @@ TextOptions ParseTextOptions(int argc, const char* const* argv) {
 }
 
 std::string ViewerUsage(const std::string& step, const std::vector<StepOption>& stepOptions) {
-    std::string usage = "usage: " + step + " [MODEL] [--headless] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS]";
+    std::string usage = "usage: " + step + " [MODEL] [--headless] [--backend osmesa|egl] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS]";
     for (const StepOption& option : stepOptions)
         usage += " [" + option.flag + (option.valueName.empty() ? "" : " " + option.valueName) + "]";
     return usage + " [--help]";

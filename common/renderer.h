@@ -37,7 +37,6 @@ public:
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
     void Draw() const;       // indexed triangles
     void DrawEdges() const;  // every triangle edge once, as lines (the wireframe)
-    bool Empty() const { return indexCount_ == 0; }
 
 private:
     void Release();

@@ -1,7 +1,7 @@
 // tests/image_compare - the snapshot comparison as a command (common/image.h does the work).
 //
 //   image_compare ACTUAL.png EXPECTED.png [--diff DIFF.png] [--exact] [--max-fraction F]
-//       Prints the figures of CONVENTIONS.md section 4 and PASS or FAIL; exit 0 on PASS.
+//       Prints the figures of the snapshot rule (docs/testing.md) and PASS or FAIL; exit 0 on PASS.
 //       --exact: any differing pixel fails (the determinism test).
 //       --max-fraction F: the share of pixels allowed over the tolerance (default 0.001;
 //       the browser test's rule, docs/web.md).

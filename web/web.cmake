@@ -35,8 +35,14 @@ endforeach()
 
 set(WEB_COMPILE -fexceptions "$<$<COMPILE_LANGUAGE:CXX>:SHELL:-include ${CMAKE_SOURCE_DIR}/common/web/from_chars_float.h>")
 
-add_library(ase_common_core STATIC
-  ${CMAKE_SOURCE_DIR}/common/error.cpp ${CMAKE_SOURCE_DIR}/common/model_path.cpp ${CMAKE_SOURCE_DIR}/common/options.cpp)
+set(core_names error model_path options text_file)  # as in common/CMakeLists.txt
+set(core_sources "")
+foreach(n ${core_names})
+  if(EXISTS ${CMAKE_SOURCE_DIR}/common/${n}.cpp)
+    list(APPEND core_sources ${CMAKE_SOURCE_DIR}/common/${n}.cpp)
+  endif()
+endforeach()
+add_library(ase_common_core STATIC ${core_sources})
 target_include_directories(ase_common_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(ase_common_core SYSTEM PUBLIC ${WEB_INCLUDE})
 target_compile_definitions(ase_common_core PRIVATE ASE_MODELS_DIR="${WEB_MODELS}")
@@ -44,7 +50,7 @@ target_compile_options(ase_common_core PUBLIC ${WEB_COMPILE} -Wall -Wextra -Wsha
 
 # The viewer framework: every common/*.cpp but the core's and the desktop's headless backends.
 file(GLOB viewer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cpp)
-list(FILTER viewer_sources EXCLUDE REGEX "/(error|model_path|options|headless[^/]*|egl[^/]*|osmesa[^/]*)\\.cpp$")
+list(FILTER viewer_sources EXCLUDE REGEX "/(error|model_path|options|text_file|headless[^/]*|egl[^/]*|osmesa[^/]*)\\.cpp$")
 add_library(ase_common_viewer STATIC ${viewer_sources} ${CMAKE_SOURCE_DIR}/common/web/stb_impl.c)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/common/web/stb_impl.c PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(ase_common_viewer PUBLIC ase_common_core)

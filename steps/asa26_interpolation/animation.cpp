@@ -8,7 +8,7 @@
 namespace ase {
 namespace {
 
-// Lesson 3.6: the two keys around `tick` and how far it is from the first to the
+// asa26 (section 2.5): the two keys around `tick` and how far it is from the first to the
 // second (0 to 1). Before the first key: nullptr (the static value holds); after
 // the last: that key, held. The exporter samples every `step` ticks but leaves out
 // samples that did not change, so a gap longer than the step means the value was
@@ -29,8 +29,9 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
     b.from = b.to = &*(after - 1);
     if (after == keys.end()) return b;
     b.to = &*after;
-    step = std::min(step, b.to->tick - b.from->tick);
-    double moveStart = b.to->tick - step;
+    // Ticks are any int the file wrote: their difference is taken in 64 bits.
+    step = int(std::min<long long>(step, (long long)b.to->tick - b.from->tick));
+    double moveStart = double(b.to->tick) - step;
     b.t = tick <= moveStart ? 0.0 : (tick - moveStart) / step;
     return b;
 }
@@ -39,7 +40,8 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
 template <class Key>
 int SamplingStep(const std::vector<Key>& keys) {
     int step = 1 << 30;
-    for (size_t i = 1; i < keys.size(); ++i) step = std::min(step, std::max(keys[i].tick - keys[i - 1].tick, 1));
+    for (size_t i = 1; i < keys.size(); ++i)
+        step = int(std::min<long long>(step, std::max<long long>((long long)keys[i].tick - keys[i - 1].tick, 1)));
     return step;
 }
 
@@ -63,11 +65,14 @@ LocalParts RestOf(const AseNode& node) {
     const glm::mat4& local = node.tmLocal;
     LocalParts parts;
     parts.position = glm::vec3(local[3]);
-    glm::mat3 m(local);
-    float mirror = glm::determinant(m) < 0 ? -1.0f : 1.0f;
-    parts.scale = mirror * glm::vec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
-    glm::mat3 rotation(m[0] / parts.scale.x, m[1] / parts.scale.y, m[2] / parts.scale.z);
-    parts.rotation = glm::normalize(glm::quat_cast(rotation));
+    // In double: the length of an axis like (1, 3e30, 0) overflows a float on the way
+    // (its square), and the rotation would come out NaN.
+    glm::dmat3 m{glm::mat3(local)};
+    double mirror = glm::determinant(m) < 0 ? -1.0 : 1.0;
+    glm::dvec3 scale = mirror * glm::dvec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
+    parts.scale = glm::vec3(scale);
+    glm::dmat3 rotation(m[0] / scale.x, m[1] / scale.y, m[2] / scale.z);
+    parts.rotation = glm::quat(glm::normalize(glm::quat_cast(rotation)));
     parts.positionStep = SamplingStep(node.track.position);
     parts.rotationStep = SamplingStep(node.track.rotation);
     parts.scaleStep = SamplingStep(node.track.scale);
@@ -110,7 +115,7 @@ void Animator::Evaluate(const AseFile& file, double tick) {
 
 int CheckAgainstFile(const AseFile& file, std::FILE* out) {
     constexpr double kTolerance = 2e-3;
-    const double tick = double(file.scene.firstFrame) * file.scene.ticksPerFrame;
+    const double tick = file.scene.Times().TickAtFrame(file.scene.firstFrame);
     Animator animator(file);
     animator.Evaluate(file, tick);
 
@@ -163,7 +168,7 @@ int CheckAgainstFile(const AseFile& file, std::FILE* out) {
 
 void PrintWorlds(const AseFile& file, double frame, std::FILE* out) {
     Animator animator(file);
-    animator.Evaluate(file, frame * file.scene.ticksPerFrame);
+    animator.Evaluate(file, file.scene.Times().TickAtFrame(frame));
     for (size_t i = 0; i < file.nodes.size(); ++i) {
         std::fprintf(out, "%s", file.nodes[i].name.c_str());
         const glm::mat4& m = animator.Worlds()[i];

@@ -112,6 +112,7 @@ TEST(LineReader, FindsTruncatedFilesAndStrayBraces) {
     EXPECT_EQ(ErrorOf([&] { ReadAll(stray); }), "2: '}' closes no open block");
 }
 
+#if ASE_STEP_NUMBER >= 11  // Rewind is asa11's: the second pass over the file
 TEST(LineReader, RewindsToTheFirstLine) {
     ase::LineReader reader(WriteFile("rewind.ASE", kHeader + "*A {\n}\n"));
     std::string first = ReadAll(reader);
@@ -119,6 +120,7 @@ TEST(LineReader, RewindsToTheFirstLine) {
     EXPECT_EQ(reader.Line(), 0);
     EXPECT_EQ(ReadAll(reader), first);
 }
+#endif
 
 #if ASE_STEP_NUMBER >= 2
 TEST(KeyIs, ComparesTheWholeFirstWordWithoutCase) {
@@ -174,6 +176,14 @@ TEST_F(ValueScannerTest, ReadsQuotedStringsWithSpacesAndBackslashes) {
     EXPECT_EQ(bitmap.Quoted("path"), "C:\\3dsmax\\maps\\box.bmp");
     ase::ValueScanner empty(reader_, "*SCENE_FILENAME \"\"");
     EXPECT_EQ(empty.Quoted("name"), "");
+}
+
+// Section 1.2 of the original prints its quote test as 'W' == *p; the quote is '"',
+// and a W in a name is just a letter.
+TEST_F(ValueScannerTest, TheQuoteIsTheDoubleQuoteNotW) {
+    ase::ValueScanner name(reader_, "*NODE_NAME \"Wall West W01\"");
+    EXPECT_EQ(name.Quoted("name"), "Wall West W01");
+    EXPECT_TRUE(name.AtEnd());
 }
 
 TEST_F(ValueScannerTest, NamesTheKeyAndTheValueInItsErrors) {
