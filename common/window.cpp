@@ -280,7 +280,10 @@ EMSCRIPTEN_KEEPALIVE int ase_open_model(const char* path) {
         return 1;
     }
     ase::g_state->title = viewer.Step().name + " - " + ase::FileName(path);
-    ase::g_state->clock.Set(0);
+    ase::Clock& clock = ase::g_state->clock;
+    const bool playing = clock.Playing();
+    clock.Step(-clock.Seconds());  // back to the first frame (Step pauses)
+    if (playing) clock.TogglePlay();
     return 0;
 }
 
@@ -292,8 +295,8 @@ EMSCRIPTEN_KEEPALIVE int ase_playing() { return ase::g_state && ase::g_state->cl
 EMSCRIPTEN_KEEPALIVE void ase_set_frame(double frame) {
     if (!ase::g_state) return;
     ase::Viewer& viewer = ase::g_state->viewer;
-    ase::g_state->clock.Set((frame - viewer.FrameAt(0)) * viewer.SecondsPerFrame());
-    ase::g_state->clock.Step(0);  // pauses
+    ase::Clock& clock = ase::g_state->clock;
+    clock.Step((frame - viewer.FrameAt(0)) * viewer.SecondsPerFrame() - clock.Seconds());  // pauses there
 }
 EMSCRIPTEN_KEEPALIVE double ase_frame() {
     return ase::g_state ? ase::g_state->viewer.FrameAt(ase::g_state->clock.Seconds()) : 0;
