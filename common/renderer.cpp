@@ -24,6 +24,22 @@ void main() {
 }
 )";
 
+// asa32: the same vertex shader with the world matrix per instance (attributes 2 to 5).
+const char* kInstancedVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec2 aUV;
+layout(location = 2) in mat4 aWorld;
+uniform mat4 uViewProj;
+out vec3 vWorld;
+out vec2 vUV;
+void main() {
+    vec4 world = aWorld * vec4(aPosition, 1.0);
+    vWorld = world.xyz;
+    vUV = aUV;
+    gl_Position = uViewProj * world;
+}
+)";
+
 // Flat shading without normals: the face normal is the cross product of the
 // position's screen-space derivatives, turned to face the eye.
 const char* kMeshFragment = R"(#version 330 core
@@ -57,6 +73,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         std::swap(vbo_, other.vbo_);
         std::swap(ibo_, other.ibo_);
         std::swap(indexCount_, other.indexCount_);
+        std::swap(gpuBytes_, other.gpuBytes_);
         std::swap(pendingVertices_, other.pendingVertices_);
         std::swap(pendingIndices_, other.pendingIndices_);
     }
@@ -70,6 +87,7 @@ void GpuMesh::Release() {
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
     vao_ = vbo_ = ibo_ = 0;
+    gpuBytes_ = 0;
     indexCount_ = 0;
     pendingVertices_.clear();
     pendingIndices_.clear();
@@ -99,6 +117,7 @@ void GpuMesh::Realize() const {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
     glBindVertexArray(0);
+    gpuBytes_ = vertices.size() * sizeof(RenderVertex) + indices.size() * sizeof(std::uint32_t);
     pendingVertices_ = {};
     pendingIndices_ = {};
 }
@@ -109,6 +128,38 @@ void GpuMesh::Draw() const {
     glBindVertexArray(vao_);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+}
+
+void GpuMesh::DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count) const {
+    if (indexCount_ == 0 || count <= 0) return;
+    if (vao_ == 0) Realize();
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, worlds);
+    for (GLuint column = 0; column < 4; ++column) {  // a mat4 attribute is four vec4 columns
+        glEnableVertexAttribArray(2 + column);
+        glVertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
+                              reinterpret_cast<void*>(offset + column * sizeof(glm::vec4)));
+        glVertexAttribDivisor(2 + column, 1);
+    }
+    glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, count);
+    for (GLuint column = 0; column < 4; ++column) glDisableVertexAttribArray(2 + column);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindVertexArray(0);
+}
+
+InstanceBuffer::~InstanceBuffer() {
+    if (buffer_) glDeleteBuffers(1, &buffer_);
+}
+
+void InstanceBuffer::Upload(const std::vector<glm::mat4>& worlds) {
+    if (buffer_ == 0) glGenBuffers(1, &buffer_);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+    if (worlds.size() > capacity_) {  // grow once; later frames only overwrite
+        capacity_ = worlds.size();
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacity_ * sizeof(glm::mat4)), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(worlds.size() * sizeof(glm::mat4)), worlds.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 Renderer::Renderer() {
@@ -123,13 +174,18 @@ Renderer::Renderer() {
     glUseProgram(0);
 }
 
-Renderer::~Renderer() { glDeleteProgram(program_); }
+Renderer::~Renderer() {
+    glDeleteProgram(program_);
+    if (instancedProgram_) glDeleteProgram(instancedProgram_);
+}
 
 void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe) {
     glUseProgram(program_);
     glm::mat4 viewProj = projection * view;
     glUniformMatrix4fv(viewProjLoc_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniform3fv(eyeLoc_, 1, glm::value_ptr(eye));
+    viewProj_ = viewProj;
+    eye_ = eye;
     glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
 }
 
@@ -144,6 +200,32 @@ void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::
     }
     mesh.Draw();
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::DrawMeshInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                                 const glm::vec3& color, const Texture* texture) {
+    if (instancedProgram_ == 0) {
+        instancedProgram_ = BuildProgram(kInstancedVertex, kMeshFragment);
+        instancedViewProjLoc_ = glGetUniformLocation(instancedProgram_, "uViewProj");
+        instancedEyeLoc_ = glGetUniformLocation(instancedProgram_, "uEye");
+        instancedColorLoc_ = glGetUniformLocation(instancedProgram_, "uColor");
+        instancedTexturedLoc_ = glGetUniformLocation(instancedProgram_, "uTextured");
+        glUseProgram(instancedProgram_);
+        glUniform1i(glGetUniformLocation(instancedProgram_, "uTexture"), 0);
+    }
+    glUseProgram(instancedProgram_);
+    glUniformMatrix4fv(instancedViewProjLoc_, 1, GL_FALSE, glm::value_ptr(viewProj_));
+    glUniform3fv(instancedEyeLoc_, 1, glm::value_ptr(eye_));
+    glUniform3fv(instancedColorLoc_, 1, glm::value_ptr(color));
+    bool textured = texture != nullptr && !texture->Empty();
+    glUniform1i(instancedTexturedLoc_, textured ? 1 : 0);
+    if (textured) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture->Id());
+    }
+    mesh.DrawInstanced(worlds.Id(), offset, GLsizei(count));
+    if (textured) glBindTexture(GL_TEXTURE_2D, 0);
+    glUseProgram(program_);  // DrawMesh goes on with the plain program
 }
 
 void Renderer::EndScene() {

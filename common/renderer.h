@@ -6,6 +6,7 @@
 // derivatives of its position, so the shape reads as soon as the positions are right.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,10 @@ public:
 
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
     void Draw() const;  // indexed triangles
+    // asa32: `count` copies, each with its own world matrix: the mat4s at byte `offset` of
+    // `worlds` (a GL_ARRAY_BUFFER), read as vertex attributes 2 to 5, one an instance.
+    void DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count) const;
+    std::size_t GpuBytes() const { return gpuBytes_; }  // what its buffers hold (0 before the first draw)
 
 private:
     void Release();
@@ -43,7 +48,24 @@ private:
     mutable std::vector<RenderVertex> pendingVertices_;
     mutable std::vector<std::uint32_t> pendingIndices_;
     mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    mutable std::size_t gpuBytes_ = 0;
     GLsizei indexCount_ = 0;
+};
+
+// asa32: world matrices on the GPU for instanced draws: one buffer, refilled each frame.
+class InstanceBuffer {
+public:
+    InstanceBuffer() = default;
+    InstanceBuffer(const InstanceBuffer&) = delete;
+    InstanceBuffer& operator=(const InstanceBuffer&) = delete;
+    ~InstanceBuffer();
+    void Upload(const std::vector<glm::mat4>& worlds);  // needs a current GL context
+    GLuint Id() const { return buffer_; }
+    std::size_t GpuBytes() const { return capacity_ * sizeof(glm::mat4); }
+
+private:
+    GLuint buffer_ = 0;
+    std::size_t capacity_ = 0;  // matrices the buffer has room for
 };
 
 // The scene pass: the framework calls BeginScene, the step's Render draws meshes.
@@ -57,11 +79,21 @@ public:
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
     // Draws with a flat colour, or with a texture (which then replaces the colour).
     void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
+    // asa32: `count` copies of the mesh in one draw, the world matrix of copy i at byte
+    // offset + 64 i of `worlds` (the same shading; a shader variant reads the matrix
+    // per instance instead of from a uniform, built on the first call).
+    void DrawMeshInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                           const glm::vec3& color, const Texture* texture = nullptr);
     void EndScene();
 
 private:
     GLuint program_ = 0;
     GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1, texturedLoc_ = -1;
+    // asa32: the instanced variant and what BeginScene set, for it.
+    GLuint instancedProgram_ = 0;
+    GLint instancedViewProjLoc_ = -1, instancedEyeLoc_ = -1, instancedColorLoc_ = -1, instancedTexturedLoc_ = -1;
+    glm::mat4 viewProj_{1.0f};
+    glm::vec3 eye_{0.0f};
 };
 
 // Render state every frame starts from: depth test, back faces culled, and

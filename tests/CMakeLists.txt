@@ -127,13 +127,17 @@ foreach(step IN LISTS ASE_STEPS)
   set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
 
   # Unit tests of the step's own copy of the lesson code: the text helpers, from
-  # lesson 2.1 on the geometry count, from lesson 3.5 on the animation maths.
+  # lesson 2.1 on the geometry count, from lesson 3.5 on the animation maths, from
+  # lesson 4.2 on the instances.
   set(unit_sources unit/reader_test.cpp)
   if(number GREATER_EQUAL 11)
     list(APPEND unit_sources unit/geometry_count_test.cpp)
   endif()
   if(number GREATER_EQUAL 25)
     list(APPEND unit_sources unit/animation_test.cpp)
+  endif()
+  if(number GREATER_EQUAL 32)
+    list(APPEND unit_sources unit/instance_test.cpp)  # lesson 4.2: instances of an original
   endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -173,6 +177,14 @@ endforeach()
 # (tests/benchmark.sh runs it; not a test).
 add_executable(bench_animation bench_animation.cpp)
 target_link_libraries(bench_animation PRIVATE ${newest}_lesson)
+# Lesson 4.1's text-path floor, the original's fgets + sscanf loop in C, and lesson
+# 4.2's pose update of many instances (tests/bench_text.sh and tests/benchmark.sh).
+add_executable(bench_fgets bench_fgets.c)
+if(TARGET asa32_instance_lesson)
+  add_executable(bench_instances bench_instances.cpp)
+  target_compile_definitions(bench_instances PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(bench_instances PRIVATE asa32_instance_lesson)
+endif()
 
 # The same render twice, and on one llvmpipe thread, gives the same pixels.
 ase_test(NAME harness.determinism

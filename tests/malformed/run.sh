@@ -7,7 +7,8 @@
 # comes from reading); viewer-render (the newest step) also renders each one headless.
 # Checks, per case: no crash (exit >= 128) or hang (10 s guard); for an expected
 # error from this step on, exit 1 and exactly one stderr line "PATH:LINE: error: WHAT";
-# for an ok case, exit 0. Prints one line per case with its time.
+# for an ok case, exit 0; a binary file's error (asa31 on) is "PATH: error: WHAT (offset N)",
+# and a case with a MESSAGE must say it. Prints one line per case with its time.
 set -u
 exe=$1 step=$2 kind=$3 work=$4
 here=$(cd "$(dirname "$0")" && pwd)
@@ -30,12 +31,15 @@ make_case() {
       [ -f "$made/long_number.ASE" ] || { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$made/long_number.ASE.$$"
       [ -f "$made/long_number.ASE" ] || mv "$made/long_number.ASE.$$" "$made/long_number.ASE"
       echo "$made/long_number.ASE" ;;
+    BIN_*)  # lesson 4.1's binary files, written by make_binary_cases.py once for every step
+      [ -d "$made/binary" ] || { python3 "$here/make_binary_cases.py" "$made/binary.$$" && mv -T "$made/binary.$$" "$made/binary" 2>/dev/null; rm -rf "$made/binary.$$"; }
+      echo "$made/binary/$1.asb" ;;
     *) echo "$here/$1" ;;
   esac
 }
 
 failures=0 count=0
-while read -r name expect from; do
+while read -r name expect from message; do
   case $name in ''|'#'*) continue ;; esac
   count=$((count + 1))
   path=$(make_case "$name")
@@ -55,6 +59,9 @@ while read -r name expect from; do
   verdict=ok
   if [ $status -ge 124 ]; then
     verdict="crashed or hung (exit $status)"
+  elif [ "$expect" = ok ] && [ "$step_number" -lt "${from:3:2}" ] && [ $status -ne 0 ]; then
+    # A file only a later step reads (a binary model before lesson 4.1): one error line is fine.
+    [ $status -eq 1 ] && [ "$lines" -eq 1 ] || verdict="before ${from}, exit 1 with one error line, got exit $status, $lines lines"
   elif [ "$expect" = ok ] || { [ "$expect" = warn ] && [ "$step_number" -lt "${from:3:2}" ]; }; then
     [ $status -eq 0 ] && [ "$lines" -eq 0 ] || verdict="should load, but exit $status: $first"
   elif [ "$expect" = warn ]; then
@@ -69,8 +76,13 @@ while read -r name expect from; do
     else
       case $first in
         "$path":[0-9]*": error: "?*) ;;
-        *) verdict="error line not 'PATH:LINE: error: WHAT': $first" ;;
+        "$path: error: "?*" (offset "[0-9]*")") ;;  # a binary file (lesson 4.1) has offsets, not lines
+        *) verdict="error line not 'PATH:LINE: error: WHAT' or 'PATH: error: WHAT (offset N)': $first" ;;
       esac
+      # MESSAGE (the rest of the cases.txt line): from FROM on, the error must say it.
+      if [ -n "$message" ] && [ "$step_number" -ge "${from:3:2}" ] && [ "$verdict" = ok ] && [[ $first != *"$message"* ]]; then
+        verdict="the error should say '$message': $first"
+      fi
     fi
   fi
   if [ "$verdict" = ok ]; then

@@ -1,0 +1,16 @@
+# asa32_instance's own tests (included by tests/CMakeLists.txt, which explains STEP,
+# PREVIOUS_STEP and the helpers; see tests/README.md).
+#
+# Lesson 4.2: one instance draws lesson 4.1's picture (through the instanced draw);
+# crowds of the robot arm at two times and of the biped walking out of step.
+add_same_picture(${STEP} asa31_binary default)
+add_same_picture(${STEP} asa26_interpolation arm_time1.25 --time 1.25)
+add_snapshot(${STEP} crowd25_time0.5 --instances 25 --time 0.5)
+add_snapshot(${STEP} crowd25_time2.0 --instances 25 --time 2.0)
+add_snapshot(${STEP} crowd9_motion_capture_time5 --instances 9 --time 5 ${CORPUS}/assimp/test/models/ASE/MotionCaptureROM.ase)
+# The simple way (a draw a mesh an instance) draws the instanced crowd's picture.
+ase_test(NAME ${STEP}.per_instance_same_as_instanced
+         COMMAND bash ${TESTS_DIR}/snapshot.sh image $<TARGET_FILE:${STEP}> ${GOLDEN_DIR}/${STEP}/crowd25_time0.5.png
+                 ${OUT_DIR}/${STEP}/per_instance --instances 25 --time 0.5 --per-instance)
+set_tests_properties(${STEP}.per_instance_same_as_instanced PROPERTIES
+  ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_UPDATE_GOLDENS=0" LABELS "snapshot")

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# tests/bench_text.sh [BUILD_DIR] - lesson 4.1's figures: the text path against the binary
+# one on a big single mesh. Never fails on a slow machine; prints figures.
+#
+# Makes BUILD_DIR/bench/grid500.ASE (tests/make_big_grid.py: a 500 x 500 grid, 251,001
+# vertices, 500,000 faces, about 69 MB; never committed) and its .asb, then measures,
+# in one run, each the median of 3 (wall seconds, CPU seconds, peak resident MB):
+#   asa31 text load    asa31_binary grid500.ASE --load-only  (parse, model arrays, no OpenGL)
+#   asa31 binary load  asa31_binary grid500.asb --load-only  (the same model from the binary file)
+#   assimp info        assimp's importer on the ASE file
+#   fgets + sscanf     tests/bench_fgets.c: the original's own loop, vertices and faces only
+set -eu
+cd "$(dirname "$0")/.."
+build=${1:-build}
+bin=$build/bin
+dir=$build/bench
+mkdir -p "$dir"
+grid=$dir/grid500.ASE
+[ -f "$grid" ] || python3 tests/make_big_grid.py "$grid" 500
+"$bin/asa31_binary" "$grid" --write "$dir/grid500.asb" > /dev/null
+runs=3
+median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+measure() {  # prints "WALL CPU MB" of a command: medians of $runs runs
+  local walls=() cpus=() mems=()
+  for _ in $(seq $runs); do
+    /usr/bin/time -f "%e %U %S %M" -o "$dir/time" "$@" > /dev/null 2>&1 || true
+    read -r wall user sys kb < "$dir/time"
+    walls+=("$wall"); cpus+=("$(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }')"); mems+=("$(awk -v k="$kb" 'BEGIN { print k / 1024 }')")
+  done
+  echo "$(printf '%s\n' "${walls[@]}" | median) $(printf '%s\n' "${cpus[@]}" | median) $(printf '%s\n' "${mems[@]}" | median)"
+}
+printf '%s: %s bytes of text, %s bytes of binary\n' "$(basename "$grid")" "$(stat -c %s "$grid")" "$(stat -c %s "$dir/grid500.asb")"
+printf '%-28s %10s %10s %10s\n' "" "wall s" "CPU s" "peak MB"
+declare -A wall cpu
+row() {
+  local name=$1; shift
+  read -r w c m < <(measure "$@")
+  wall[$name]=$w cpu[$name]=$c
+  printf '%-28s %10s %10s %10.1f\n' "$name" "$w" "$c" "$m"
+}
+row "asa31 text load" "$bin/asa31_binary" "$grid" --load-only
+row "asa31 binary load" "$bin/asa31_binary" "$dir/grid500.asb" --load-only
+if command -v assimp > /dev/null; then row "assimp info" assimp info "$grid"; fi
+if [ -x "$bin/bench_fgets" ]; then row "fgets + sscanf (C)" "$bin/bench_fgets" "$grid"; fi
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }'; }
+echo "binary load: $(ratio "${wall[asa31 text load]}" "${wall[asa31 binary load]}") x faster than the text load (wall), $(ratio "${cpu[asa31 text load]}" "${cpu[asa31 binary load]}") x (CPU)"
+[ -n "${wall[fgets + sscanf (C)]+x}" ] &&
+  echo "text load: $(ratio "${wall[asa31 text load]}" "${wall[fgets + sscanf (C)]}") x the fgets + sscanf loop (wall), $(ratio "${cpu[asa31 text load]}" "${cpu[fgets + sscanf (C)]}") x (CPU)"
+exit 0
