@@ -127,8 +127,8 @@ foreach(step IN LISTS ASE_STEPS)
   set_tests_properties(malformed.${step} PROPERTIES LABELS "malformed")
 
   # Unit tests of the step's own copy of the lesson code: the text helpers, from
-  # lesson 2.1 on the geometry count, from lesson 3.5 on the animation maths, from
-  # lesson 4.2 on the instances.
+  # asa11 (section 1.6) on the geometry count, from asa25 (section 2.4) on the animation maths,
+  # from asa32 (section 3.2) on the instances.
   set(unit_sources unit/reader_test.cpp)
   if(number GREATER_EQUAL 11)
     list(APPEND unit_sources unit/geometry_count_test.cpp)
@@ -137,7 +137,7 @@ foreach(step IN LISTS ASE_STEPS)
     list(APPEND unit_sources unit/animation_test.cpp)
   endif()
   if(number GREATER_EQUAL 32)
-    list(APPEND unit_sources unit/instance_test.cpp)  # lesson 4.2: instances of an original
+    list(APPEND unit_sources unit/instance_test.cpp)  # asa32 (section 3.2): instances of an original
   endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -156,7 +156,7 @@ foreach(step IN LISTS ASE_STEPS)
   endif()
 
   if(number GREATER_EQUAL 25)
-    # From lesson 3.5 on the animation plays: the --check oracles on every animated
+    # From asa25 (section 2.4) on the animation plays: the --check oracles on every animated
     # file of the corpus and on the robot arm (tests/oracle.sh).
     ase_test(NAME ${step}.oracles
              COMMAND bash ${TESTS_DIR}/oracle.sh $<TARGET_FILE:${step}> ${ASE_CORPUS_DIR}
@@ -177,8 +177,8 @@ endforeach()
 # (tests/benchmark.sh runs it; not a test).
 add_executable(bench_animation bench_animation.cpp)
 target_link_libraries(bench_animation PRIVATE ${newest}_lesson)
-# Lesson 4.1's text-path floor, the original's fgets + sscanf loop in C, and lesson
-# 4.2's pose update of many instances (tests/bench_text.sh and tests/benchmark.sh).
+# asa31's (section 3.1) text-path floor, the original's fgets + sscanf loop in C, and
+# asa32's (section 3.2) pose update of many instances (tests/bench_text.sh and tests/benchmark.sh).
 add_executable(bench_fgets bench_fgets.c)
 if(TARGET asa32_instance_lesson)
   add_executable(bench_instances bench_instances.cpp)
@@ -215,3 +215,32 @@ set(ASE_MAX_FUNCTION_LINES 60 CACHE STRING "harness.lesson_sizes: the most lines
 ase_test(NAME harness.lesson_sizes
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/lesson_sizes.py ${CMAKE_SOURCE_DIR}
                  --max-file-lines ${ASE_MAX_LESSON_FILE_LINES} --max-function-lines ${ASE_MAX_FUNCTION_LINES})
+
+# The original's summary point 5, positions <= texture vertices, counted over the corpus and our models.
+ase_test(NAME corpus.positions_vs_texture_vertices
+         COMMAND bash ${TESTS_DIR}/snapshot.sh stdout python3
+                 ${GOLDEN_DIR}/corpus/positions_vs_texture_vertices.txt ${OUT_DIR}/corpus
+                 ${TESTS_DIR}/texture_vertex_count.py ${ASE_CORPUS_DIR} ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(corpus.positions_vs_texture_vertices PROPERTIES LABELS "corpus")
+# Every program output quoted in docs/ and the READMEs is what the program prints.
+ase_test(NAME harness.docs_snippets
+         COMMAND python3 ${TESTS_DIR}/docs_snippets.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin ${ASE_CORPUS_DIR})
+
+# The EGL headless backend (common/headless_egl.cpp), for Mesa without OSMesa: every
+# viewer step's default snapshot again, as test STEP.egl (labels snapshot and egl), run
+# with ASE_HEADLESS_BACKEND=egl against the same golden, which it never rewrites; and
+# the two backends against each other on asa05 and asa26 (tests/backends.sh).
+foreach(step IN LISTS ASE_STEPS)
+  get_target_property(kind ${step} ASE_STEP_KIND)
+  if(kind STREQUAL "viewer")
+    ase_test(NAME ${step}.egl
+             COMMAND bash ${TESTS_DIR}/snapshot.sh image $<TARGET_FILE:${step}>
+                     ${GOLDEN_DIR}/${step}/default.png ${OUT_DIR}/egl/${step})
+    set_tests_properties(${step}.egl PROPERTIES LABELS "snapshot;egl"
+      ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_HEADLESS_BACKEND=egl;ASE_UPDATE_GOLDENS=0")
+  endif()
+endforeach()
+ase_test(NAME harness.backends_agree
+         COMMAND bash ${TESTS_DIR}/backends.sh $<TARGET_FILE:asa05_viewer_pyramid>
+                 $<TARGET_FILE:asa26_interpolation> $<TARGET_FILE:image_compare> ${OUT_DIR}/backends)
+set_tests_properties(harness.backends_agree PROPERTIES LABELS "egl")

@@ -2,7 +2,7 @@
  *
  * fgets a line, sscanf its key, and for *MESH_NUMVERTEX, *MESH_NUMFACES, *MESH_VERTEX
  * and *MESH_FACE sscanf the numbers into arrays sized from the counts, as the
- * original's lesson 1.3 does (every *GEOMOBJECT's mesh, no checks beyond the counts).
+ * original's section 1.3 does (every *GEOMOBJECT's mesh, no checks beyond the counts).
  * tests/bench_text.sh times it against the steps' loaders on the same big file.
  * Prints the totals so the work cannot be optimised away.
  *

@@ -1,4 +1,4 @@
-// tests/bench_instances - lesson 4.2's crowd without OpenGL: the pose update of 100,
+// tests/bench_instances - section 3.2's crowd without OpenGL: the pose update of 100,
 // 1,000 and 10,000 instances of the robot arm a frame, and the memory each instance
 // holds of its own. Prints figures; it is a benchmark, not a test.
 //

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/bench_text.sh [BUILD_DIR] - lesson 4.1's figures: the text path against the binary
+# tests/bench_text.sh [BUILD_DIR] - section 3.1's figures: the text path against the binary
 # one on a big single mesh. Never fails on a slow machine; prints figures.
 #
 # Makes BUILD_DIR/bench/grid500.ASE (tests/make_big_grid.py: a 500 x 500 grid, 251,001

@@ -2,7 +2,7 @@
 # PREVIOUS_STEP and the helpers; see tests/README.md). The --check oracles of this
 # step and every later one are a rule of tests/CMakeLists.txt.
 
-# Lesson 3.5: the animation seen at several frames, held between samples.
+# asa25 (section 2.4): the animation seen at several frames, held between samples.
 foreach(frame IN ITEMS 0 50 100)
   add_snapshot(${STEP} arm_frame${frame} --frame ${frame})
 endforeach()

@@ -110,7 +110,7 @@ struct AseFile {
     std::vector<AseMaterial> materials;  // asa13 (section 1.7)
     std::vector<AseMesh> geometries;     // asa22 (section 2.1): vertices in their node's local space
     std::vector<AseNode> nodes;          // asa22 (section 2.1): in file order, so parents come first
-    std::string textSource;              // asa31 (lesson 4.1): read from a binary file: the text file it was written from
+    std::string textSource;              // asa31 (section 3.1): read from a binary file: the text file it was written from
 };
 
 // Reads every *GEOMOBJECT of the file. Throws InputError on bad input.

@@ -21,7 +21,7 @@ public:
     AseModel();
     ~AseModel() override;
     void Create(const std::string& path) override;
-    // asa31 (lesson 4.1): a model from a file already read (the text's or the binary's).
+    // asa31 (section 3.1): a model from a file already read (the text's or the binary's).
     void CreateFrom(AseFile file, const std::string& path);
     void Destroy() override;
     void FrameMove(double seconds) override;

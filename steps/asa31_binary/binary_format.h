@@ -1,4 +1,4 @@
-// binary_format.h - asa31 (lesson 4.1): the model as a binary file, the layout.
+// binary_format.h - asa31 (section 3.1): the model as a binary file, the layout.
 //
 // The original course ends its chapter on tracks with what is left to do: read a
 // binary file instead of text, manage instances, change the exporter. This is the

@@ -1,4 +1,4 @@
-// binary_reader.cpp - asa31 (lesson 4.1): the binary file read back into an AseFile.
+// binary_reader.cpp - asa31 (section 3.1): the binary file read back into an AseFile.
 //
 // The file is read with one fread into memory; the header and the section table are
 // checked against the file's real size BEFORE anything is allocated from a count

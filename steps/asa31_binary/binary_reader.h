@@ -1,4 +1,4 @@
-// binary_reader.h - asa31 (lesson 4.1): the binary reader's parts, internal to the step:
+// binary_reader.h - asa31 (section 3.1): the binary reader's parts, internal to the step:
 // binary_reader.cpp checks the header and the section table, binary_decode.cpp turns the
 // checked sections into an AseFile. The rest of the program calls LoadBinaryFile().
 #pragma once

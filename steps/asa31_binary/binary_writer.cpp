@@ -1,4 +1,4 @@
-// binary_writer.cpp - asa31 (lesson 4.1): an AseFile written as the binary layout of
+// binary_writer.cpp - asa31 (section 3.1): an AseFile written as the binary layout of
 // binary_format.h. The writer gathers every section into one array of bytes, the
 // shared arrays first filled mesh by mesh and node by node, then writes the header,
 // the table and the sections in one go.

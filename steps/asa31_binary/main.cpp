@@ -1,4 +1,4 @@
-// asa31_binary - lesson 4.1: the model as a binary file.
+// asa31_binary - section 3.1: the model as a binary file.
 //
 // The original names what is left after its track chapter: a binary file instead of
 // text, instances, a changed exporter. This step writes everything asa26 reads into
@@ -79,7 +79,7 @@ public:
     // --- Commands that only print -----------------------------------------------
     bool RunCommand(ase::Context& context, int& exitCode) override {
         if (context.HasOption("--write")) {
-            // asa31 (lesson 4.1): the model, read from either kind of file, written as the binary one.
+            // asa31 (section 3.1): the model, read from either kind of file, written as the binary one.
             ase::AseFile file = ase::LoadModelFile(context.ModelPath());
             if (file.textSource.empty()) file.textSource = context.ModelPath();
             std::string out = context.Option("--write");

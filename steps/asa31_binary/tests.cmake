@@ -1,7 +1,7 @@
 # asa31_binary's own tests (included by tests/CMakeLists.txt, which explains STEP,
 # PREVIOUS_STEP and the helpers; see tests/README.md).
 #
-# Lesson 4.1 adds a reader, not a picture: the text form draws lesson 3.6's pictures,
+# Section 3.1 adds a reader, not a picture: the text form draws asa26 (section 2.5)'s pictures,
 # and so does the binary form, which each test writes into the test output folder
 # at test time (add_binary_same_picture below) and renders from there.
 set(ARM ${ASE_MODELS_DIR}/asa00_robot_arm.ASE)

@@ -42,7 +42,7 @@ public:
     explicit Animator(const AseFile& file);  // takes the static local matrices apart, once
     void Evaluate(const AseFile& file, double tick);
     const std::vector<glm::mat4>& Worlds() const { return worlds_; }
-    // asa32 (lesson 4.2): the same into a pose of someone else's (an instance's): one
+    // asa32 (section 3.2): the same into a pose of someone else's (an instance's): one
     // matrix a node at `worlds`. The animator itself does not change, so instances share it.
     void EvaluateInto(const AseFile& file, double tick, glm::mat4* worlds) const;
 

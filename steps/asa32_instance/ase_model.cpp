@@ -74,7 +74,7 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
         const AseMaterial& material = top.submaterials.empty() ? top : top.submaterials.front();
         if (material.bitmap.empty()) continue;
         BitmapSearch search = FindBitmap(path, material.bitmap);
-        // asa31 (lesson 4.1): a binary file's bitmaps are beside the text file it was written from.
+        // asa31 (section 3.1): a binary file's bitmaps are beside the text file it was written from.
         if (search.found.empty() && !file.textSource.empty()) search = FindBitmap(file.textSource, material.bitmap);
         std::string why;
         if (search.found.empty()) {
@@ -197,7 +197,7 @@ void AseModel::Render(Renderer& renderer) {
     }
 }
 
-// asa31 (lesson 4.1): the creation function decides, as the original's LcAse_Create does:
+// asa31 (section 3.1): the creation function decides, as the original's LcAse_Create does:
 // the file's first bytes, not its name, choose the binary reader or the text parser.
 std::unique_ptr<AseModel> CreateAseModel(const std::string& path) {
     auto model = std::make_unique<AseModel>();

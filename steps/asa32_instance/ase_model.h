@@ -16,7 +16,7 @@ namespace ase {
 
 class Animator;  // animation.h
 class AseModel;
-// asa31 (lesson 4.1), asa32: the creation function's choice of reader, for callers that need the AseModel itself.
+// asa31 (section 3.1), asa32: the creation function's choice of reader, for callers that need the AseModel itself.
 std::unique_ptr<AseModel> CreateAseModel(const std::string& path);
 
 class AseModel : public IModel {
@@ -24,7 +24,7 @@ public:
     AseModel();
     ~AseModel() override;
     void Create(const std::string& path) override;
-    // asa31 (lesson 4.1): a model from a file already read (the text's or the binary's).
+    // asa31 (section 3.1): a model from a file already read (the text's or the binary's).
     void CreateFrom(AseFile file, const std::string& path);
     void Destroy() override;
     void FrameMove(double seconds) override;
@@ -33,7 +33,7 @@ public:
     glm::vec3 BoundsMax() const override { return boundsMax_; }
     Timeline SceneTimeline() const override { return file_.scene.Times(); }  // asa23
 
-    // asa32 (lesson 4.2): what the instances of this model share, read-only.
+    // asa32 (section 3.2): what the instances of this model share, read-only.
     const AseFile& File() const { return file_; }
     const Animator& Poser() const { return *animator_; }
     const std::vector<GpuMesh>& Meshes() const { return gpuMeshes_; }

@@ -1,4 +1,4 @@
-// binary_decode.cpp - asa31 (lesson 4.1): the checked sections into an AseFile. Every
+// binary_decode.cpp - asa31 (section 3.1): the checked sections into an AseFile. Every
 // reference is checked against what it points into (strings, ranges, parents, face
 // corners, materials), every float for NaN and infinity, as the text reader refuses
 // them; the big arrays are copied with one memcpy each.
@@ -89,7 +89,7 @@ void Reader::DecodeKeys(const NodeRecord& record, const std::string& what, AseTr
     }
 }
 
-// Nodes come parents first, as in the text (lesson 3.2).
+// Nodes come parents first, as in the text (asa22 (section 2.1)).
 void Reader::DecodeNode(std::uint64_t i, AseNode& node) const {
     NodeRecord record = Element<NodeRecord>(kNodes, i);
     node.name = String(record.name, OffsetOf(kNodes, i, 0));

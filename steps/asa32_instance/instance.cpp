@@ -1,4 +1,4 @@
-// instance.cpp - asa32 (lesson 4.2): instances of an original, and a crowd of them.
+// instance.cpp - asa32 (section 3.2): instances of an original, and a crowd of them.
 #include "instance.h"
 
 #include <algorithm>

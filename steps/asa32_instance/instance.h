@@ -1,6 +1,6 @@
-// instance.h - asa32 (lesson 4.2): one original, many instances.
+// instance.h - asa32 (section 3.2): one original, many instances.
 //
-// The original's last topics after its track chapter: binary files (lesson 4.1) and
+// The original's last topics after its track chapter: binary files (section 3.1) and
 // the management of instances. A model's original (geometry, materials, textures,
 // tracks, GPU buffers: an AseModel) is loaded once; an instance holds only what
 // differs between two copies of it in a scene: where it stands (its placement),

@@ -1,4 +1,4 @@
-// asa32_instance - lesson 4.2: one original, many instances.
+// asa32_instance - section 3.2: one original, many instances.
 //
 // The original's second topic after its track chapter: instances. The model is
 // loaded once (its geometry, materials, textures, tracks and GPU buffers: the
@@ -81,7 +81,7 @@ public:
     // --- Commands that only print -----------------------------------------------
     bool RunCommand(ase::Context& context, int& exitCode) override {
         if (context.HasOption("--write")) {
-            // asa31 (lesson 4.1): the model, read from either kind of file, written as the binary one.
+            // asa31 (section 3.1): the model, read from either kind of file, written as the binary one.
             ase::AseFile file = ase::LoadModelFile(context.ModelPath());
             if (file.textSource.empty()) file.textSource = context.ModelPath();
             std::string out = context.Option("--write");
@@ -110,7 +110,7 @@ public:
 
     // --- Init: the creation function loads the model --------------------------
     void Init(ase::Context& context) override {
-        // asa32 (lesson 4.2): the original loaded once, shown as a crowd of instances (one by default).
+        // asa32 (section 3.2): the original loaded once, shown as a crowd of instances (one by default).
         ase::CrowdOptions crowd;
         if (context.HasOption("--instances")) {
             std::optional<double> count = ase::ToNumber(context.Option("--instances"));

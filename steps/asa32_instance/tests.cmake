@@ -1,7 +1,7 @@
 # asa32_instance's own tests (included by tests/CMakeLists.txt, which explains STEP,
 # PREVIOUS_STEP and the helpers; see tests/README.md).
 #
-# Lesson 4.2: one instance draws lesson 4.1's picture (through the instanced draw);
+# Section 3.2: one instance draws section 3.1's picture (through the instanced draw);
 # crowds of the robot arm at two times and of the biped walking out of step.
 add_same_picture(${STEP} asa31_binary default)
 add_same_picture(${STEP} asa26_interpolation arm_time1.25 --time 1.25)

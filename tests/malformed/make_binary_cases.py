@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """tests/malformed/make_binary_cases.py OUT_DIR - the binary cases of the malformed corpus.
 
-Lesson 4.1's binary file (steps/asa31_binary/binary_format.h, docs/asa31_binary.md)
+Section 3.1's binary file (steps/asa31_binary/binary_format.h, docs/asa31_binary.md)
 written a second time, from the documented layout alone: a small valid model
 (BIN_VALID.asb: a pyramid with a material, texture faces and a track), then one
 broken copy per thing a reader must refuse. cases.txt lists each with the error it

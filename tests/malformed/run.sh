@@ -31,7 +31,7 @@ make_case() {
       [ -f "$made/long_number.ASE" ] || { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$made/long_number.ASE.$$"
       [ -f "$made/long_number.ASE" ] || mv "$made/long_number.ASE.$$" "$made/long_number.ASE"
       echo "$made/long_number.ASE" ;;
-    BIN_*)  # lesson 4.1's binary files, written by make_binary_cases.py once for every step
+    BIN_*)  # section 3.1's binary files, written by make_binary_cases.py once for every step
       [ -d "$made/binary" ] || { python3 "$here/make_binary_cases.py" "$made/binary.$$" && mv -T "$made/binary.$$" "$made/binary" 2>/dev/null; rm -rf "$made/binary.$$"; }
       echo "$made/binary/$1.asb" ;;
     *) echo "$here/$1" ;;
@@ -60,7 +60,7 @@ while read -r name expect from message; do
   if [ $status -ge 124 ]; then
     verdict="crashed or hung (exit $status)"
   elif [ "$expect" = ok ] && [ "$step_number" -lt "${from:3:2}" ] && [ $status -ne 0 ]; then
-    # A file only a later step reads (a binary model before lesson 4.1): one error line is fine.
+    # A file only a later step reads (a binary model before section 3.1): one error line is fine.
     [ $status -eq 1 ] && [ "$lines" -eq 1 ] || verdict="before ${from}, exit 1 with one error line, got exit $status, $lines lines"
   elif [ "$expect" = ok ] || { [ "$expect" = warn ] && [ "$step_number" -lt "${from:3:2}" ]; }; then
     [ $status -eq 0 ] && [ "$lines" -eq 0 ] || verdict="should load, but exit $status: $first"
@@ -76,7 +76,7 @@ while read -r name expect from message; do
     else
       case $first in
         "$path":[0-9]*": error: "?*) ;;
-        "$path: error: "?*" (offset "[0-9]*")") ;;  # a binary file (lesson 4.1) has offsets, not lines
+        "$path: error: "?*" (offset "[0-9]*")") ;;  # a binary file (section 3.1) has offsets, not lines
         *) verdict="error line not 'PATH:LINE: error: WHAT' or 'PATH: error: WHAT (offset N)': $first" ;;
       esac
       # MESSAGE (the rest of the cases.txt line): from FROM on, the error must say it.

@@ -1,4 +1,4 @@
-// tests/unit/instance_test.cpp - lesson 4.2: instances share their original and hold
+// tests/unit/instance_test.cpp - section 3.2: instances share their original and hold
 // their own pose. Compiled against each step from asa32 on. No OpenGL: the GPU
 // buffers are made on the first draw, which never comes.
 #include <cstring>
