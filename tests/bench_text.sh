@@ -7,6 +7,8 @@
 # in one run, each the median of 3 (wall seconds, CPU seconds, peak resident MB):
 #   asa31 text load    asa31_binary grid500.ASE --load-only  (parse, model arrays, no OpenGL)
 #   asa31 binary load  asa31_binary grid500.asb --load-only  (the same model from the binary file)
+#   ..., file only     the same with --print-scene: the file read into an AseFile and no more
+#                      (no render arrays, no camera box), the formats compared alone
 #   assimp info        assimp's importer on the ASE file
 #   fgets + sscanf     tests/bench_fgets.c: the original's own loop, vertices and faces only
 set -eu
@@ -40,10 +42,13 @@ row() {
 }
 row "asa31 text load" "$bin/asa31_binary" "$grid" --load-only
 row "asa31 binary load" "$bin/asa31_binary" "$dir/grid500.asb" --load-only
+row "asa31 text, file only" "$bin/asa31_binary" "$grid" --print-scene
+row "asa31 binary, file only" "$bin/asa31_binary" "$dir/grid500.asb" --print-scene
 if command -v assimp > /dev/null; then row "assimp info" assimp info "$grid"; fi
 if [ -x "$bin/bench_fgets" ]; then row "fgets + sscanf (C)" "$bin/bench_fgets" "$grid"; fi
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }'; }
 echo "binary load: $(ratio "${wall[asa31 text load]}" "${wall[asa31 binary load]}") x faster than the text load (wall), $(ratio "${cpu[asa31 text load]}" "${cpu[asa31 binary load]}") x (CPU)"
+echo "binary file only: $(ratio "${wall[asa31 text, file only]}" "${wall[asa31 binary, file only]}") x faster than the text file only (wall), $(ratio "${cpu[asa31 text, file only]}" "${cpu[asa31 binary, file only]}") x (CPU)"
 [ -n "${wall[fgets + sscanf (C)]+x}" ] &&
   echo "text load: $(ratio "${wall[asa31 text load]}" "${wall[fgets + sscanf (C)]}") x the fgets + sscanf loop (wall), $(ratio "${cpu[asa31 text load]}" "${cpu[fgets + sscanf (C)]}") x (CPU)"
 exit 0

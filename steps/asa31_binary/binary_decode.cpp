@@ -1,7 +1,7 @@
 // binary_decode.cpp - asa31 (section 3.1): the checked sections into an AseFile. Every
 // reference is checked against what it points into (strings, ranges, parents, face
 // corners, materials), every float for NaN and infinity, as the text reader refuses
-// them; the big arrays are copied with one memcpy each.
+// them; the big arrays are copied with one copy each.
 #include <cmath>
 #include <functional>
 

@@ -20,8 +20,12 @@ HEADER = 40 + 24 * len(SECTIONS)
 
 
 def fnv1a(data):
+    """FNV-1a, 64 bits, over little-endian 32-bit words, then the last bytes one at a time."""
     h = 0xcbf29ce484222325
-    for b in data:
+    whole = len(data) // 4 * 4
+    for (w,) in struct.iter_unpack("<I", bytes(data[:whole])):
+        h = ((h ^ w) * 0x100000001b3) & 0xffffffffffffffff
+    for b in data[whole:]:
         h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
     return h
 
