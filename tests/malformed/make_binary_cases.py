@@ -142,6 +142,10 @@ def main():
     edit("BIN_INFINITE_KEY", "<f", off[11] + 20 + 8, float("inf"), reseal=True)
     edit("BIN_TICK_GOES_BACK", "<i", off[10] + 32, 100, reseal=True)  # key 2 before key 1
     edit("BIN_ZERO_TICKS_PER_FRAME", "<i", off[1] + 12, 0, reseal=True)
+    data = bytearray(good)
+    data[off[0] + 2] = ord("\n")  # a line break inside the node's name "Pyramid"
+    Model.seal(data)
+    cases["BIN_LINE_BREAK_IN_NAME"] = bytes(data)
     edit("BIN_TFACE_COUNT_DISAGREES", "<I", off[4] + 60, 5, reseal=True)
 
     for name, data in cases.items():
