@@ -10,6 +10,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# The web build (the `web` preset, emscripten's toolchain) is web/web.cmake: every
+# viewer step as a WebAssembly page. None of the desktop build below applies to it.
+if(EMSCRIPTEN)
+  include(${CMAKE_SOURCE_DIR}/web/web.cmake)
+  return()
+endif()
+
 # Every executable lands in build/bin, so `build/bin/asa05_viewer_pyramid` runs any step.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -36,7 +43,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)  # optional: without it the EGL backend renders headless
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 

@@ -1,5 +1,6 @@
 #include "common/renderer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -9,7 +10,7 @@
 namespace ase {
 namespace {
 
-const char* kMeshVertex = R"(#version 330 core
+const char* kMeshVertex = R"(
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec2 aUV;
 uniform mat4 uWorld;
@@ -25,7 +26,7 @@ void main() {
 )";
 
 // asa32: the same vertex shader with the world matrix per instance (attributes 2 to 5).
-const char* kInstancedVertex = R"(#version 330 core
+const char* kInstancedVertex = R"(
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec2 aUV;
 layout(location = 2) in mat4 aWorld;
@@ -42,7 +43,7 @@ void main() {
 
 // Flat shading without normals: the face normal is the cross product of the
 // position's screen-space derivatives, turned to face the eye.
-const char* kMeshFragment = R"(#version 330 core
+const char* kMeshFragment = R"(
 in vec3 vWorld;
 in vec2 vUV;
 uniform vec3 uEye;
@@ -72,8 +73,10 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         std::swap(vao_, other.vao_);
         std::swap(vbo_, other.vbo_);
         std::swap(ibo_, other.ibo_);
+        std::swap(edgeIbo_, other.edgeIbo_);
         std::swap(indexCount_, other.indexCount_);
         std::swap(gpuBytes_, other.gpuBytes_);
+        std::swap(edgeIndexCount_, other.edgeIndexCount_);
         std::swap(pendingVertices_, other.pendingVertices_);
         std::swap(pendingIndices_, other.pendingIndices_);
     }
@@ -83,12 +86,13 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
 GpuMesh::~GpuMesh() { Release(); }
 
 void GpuMesh::Release() {
+    if (edgeIbo_) glDeleteBuffers(1, &edgeIbo_);
     if (ibo_) glDeleteBuffers(1, &ibo_);
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    vao_ = vbo_ = ibo_ = 0;
+    vao_ = vbo_ = ibo_ = edgeIbo_ = 0;
+    indexCount_ = edgeIndexCount_ = 0;
     gpuBytes_ = 0;
-    indexCount_ = 0;
     pendingVertices_.clear();
     pendingIndices_.clear();
 }
@@ -117,7 +121,33 @@ void GpuMesh::Realize() const {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
     glBindVertexArray(0);
-    gpuBytes_ = vertices.size() * sizeof(RenderVertex) + indices.size() * sizeof(std::uint32_t);
+
+    // The wireframe's lines: each edge of each triangle, an edge two triangles share once.
+    std::vector<std::uint64_t> edges;
+    edges.reserve(indices.size());
+    for (size_t i = 0; i + 2 < indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = indices[i + size_t(k)], b = indices[i + size_t((k + 1) % 3)];
+            if (a > b) std::swap(a, b);
+            edges.push_back((std::uint64_t(a) << 32) | b);
+        }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<std::uint32_t> lines;
+    lines.reserve(edges.size() * 2);
+    for (std::uint64_t edge : edges) {
+        lines.push_back(std::uint32_t(edge >> 32));
+        lines.push_back(std::uint32_t(edge));
+    }
+    glGenBuffers(1, &edgeIbo_);
+    glBindVertexArray(vao_);  // the element binding is vertex-array state: set it back below
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(std::uint32_t)), lines.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBindVertexArray(0);
+    edgeIndexCount_ = GLsizei(lines.size());
+
+    gpuBytes_ = (vertices.size() * sizeof(RenderVertex)) + (indices.size() + lines.size()) * sizeof(std::uint32_t);
     pendingVertices_ = {};
     pendingIndices_ = {};
 }
@@ -130,7 +160,7 @@ void GpuMesh::Draw() const {
     glBindVertexArray(0);
 }
 
-void GpuMesh::DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count) const {
+void GpuMesh::DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count, bool edges) const {
     if (indexCount_ == 0 || count <= 0) return;
     if (vao_ == 0) Realize();
     glBindVertexArray(vao_);
@@ -141,7 +171,13 @@ void GpuMesh::DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count) co
                               reinterpret_cast<void*>(offset + column * sizeof(glm::vec4)));
         glVertexAttribDivisor(2 + column, 1);
     }
-    glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, count);
+    if (edges) {  // the wireframe: the edge lines, as DrawEdges draws them
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);
+        glDrawElementsInstanced(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr, count);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    } else {
+        glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, count);
+    }
     for (GLuint column = 0; column < 4; ++column) glDisableVertexAttribArray(2 + column);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindVertexArray(0);
@@ -160,6 +196,16 @@ void InstanceBuffer::Upload(const std::vector<glm::mat4>& worlds) {
     }
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(worlds.size() * sizeof(glm::mat4)), worlds.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void GpuMesh::DrawEdges() const {
+    if (indexCount_ == 0) return;
+    if (vao_ == 0) Realize();
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);  // the vertex array's index buffer, for this draw
+    glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBindVertexArray(0);
 }
 
 Renderer::Renderer() {
@@ -186,7 +232,7 @@ void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, co
     glUniform3fv(eyeLoc_, 1, glm::value_ptr(eye));
     viewProj_ = viewProj;
     eye_ = eye;
-    glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
+    wireframe_ = wireframe;
 }
 
 void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture) {
@@ -198,7 +244,10 @@ void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, texture->Id());
     }
-    mesh.Draw();
+    if (wireframe_)
+        mesh.DrawEdges();
+    else
+        mesh.Draw();
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
 }
 
@@ -223,13 +272,13 @@ void Renderer::DrawMeshInstanced(const GpuMesh& mesh, const InstanceBuffer& worl
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, texture->Id());
     }
-    mesh.DrawInstanced(worlds.Id(), offset, GLsizei(count));
+    mesh.DrawInstanced(worlds.Id(), offset, GLsizei(count), wireframe_);
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
     glUseProgram(program_);  // DrawMesh goes on with the plain program
 }
 
 void Renderer::EndScene() {
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    wireframe_ = false;
     glUseProgram(0);
 }
 

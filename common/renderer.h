@@ -36,10 +36,12 @@ public:
     ~GpuMesh();
 
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
-    void Draw() const;  // indexed triangles
-    // asa32: `count` copies, each with its own world matrix: the mat4s at byte `offset` of
-    // `worlds` (a GL_ARRAY_BUFFER), read as vertex attributes 2 to 5, one an instance.
-    void DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count) const;
+    void Draw() const;       // indexed triangles
+    void DrawEdges() const;  // every triangle edge once, as lines (the wireframe)
+    // asa32: `count` copies (triangles, or with `edges` the wireframe's lines), each with its
+    // own world matrix: the mat4s at byte `offset` of `worlds` (a GL_ARRAY_BUFFER), read as
+    // vertex attributes 2 to 5, one an instance.
+    void DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count, bool edges = false) const;
     std::size_t GpuBytes() const { return gpuBytes_; }  // what its buffers hold (0 before the first draw)
 
 private:
@@ -47,9 +49,10 @@ private:
     void Realize() const;  // the pending arrays into GL buffers
     mutable std::vector<RenderVertex> pendingVertices_;
     mutable std::vector<std::uint32_t> pendingIndices_;
-    mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, edgeIbo_ = 0;
     mutable std::size_t gpuBytes_ = 0;
     GLsizei indexCount_ = 0;
+    mutable GLsizei edgeIndexCount_ = 0;
 };
 
 // asa32: world matrices on the GPU for instanced draws: one buffer, refilled each frame.
@@ -76,6 +79,8 @@ public:
     Renderer& operator=(const Renderer&) = delete;
     ~Renderer();
 
+    // wireframe: meshes are drawn as their triangle edges (lines), on the desktop and
+    // in WebGL 2 alike (which has no glPolygonMode); hidden edges show too.
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
     // Draws with a flat colour, or with a texture (which then replaces the colour).
     void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
@@ -94,6 +99,7 @@ private:
     GLint instancedViewProjLoc_ = -1, instancedEyeLoc_ = -1, instancedColorLoc_ = -1, instancedTexturedLoc_ = -1;
     glm::mat4 viewProj_{1.0f};
     glm::vec3 eye_{0.0f};
+    bool wireframe_ = false;
 };
 
 // Render state every frame starts from: depth test, back faces culled, and
