@@ -52,6 +52,7 @@ void Viewer::Render(int width, int height) {
     float aspect = float(width) / float(std::max(height, 1));
     glm::mat4 view = camera_.View(), projection = camera_.Projection(aspect);
     if (showGrid) grid_->Draw(projection * view);
+    renderer_->flatShading = flatShading;
     renderer_->BeginScene(view, projection, camera_.Eye(), wireframe);
     lesson_.Render(*renderer_);
     renderer_->EndScene();

@@ -1,5 +1,7 @@
 #include "common/renderer.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -12,14 +14,22 @@ namespace {
 const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec2 aUV;
+layout(location = 2) in vec3 aColor;
+layout(location = 3) in vec3 aNormal;
 uniform mat4 uWorld;
+uniform mat3 uNormalMatrix;
 uniform mat4 uViewProj;
+uniform mat3 uUvTransform;
 out vec3 vWorld;
 out vec2 vUV;
+out vec3 vColor;
+out vec3 vNormal;
 void main() {
     vec4 world = uWorld * vec4(aPosition, 1.0);
     vWorld = world.xyz;
-    vUV = aUV;
+    vUV = (uUvTransform * vec3(aUV, 1.0)).xy;
+    vColor = aColor;
+    vNormal = uNormalMatrix * aNormal;
     gl_Position = uViewProj * world;
 }
 )";
@@ -29,9 +39,12 @@ void main() {
 const char* kMeshFragment = R"(#version 330 core
 in vec3 vWorld;
 in vec2 vUV;
+in vec3 vColor;
 uniform vec3 uEye;
 uniform vec3 uColor;
 uniform bool uTextured;
+uniform bool uVertexColors;
+uniform float uOpacity;
 uniform sampler2D uTexture;
 out vec4 fragColor;
 void main() {
@@ -41,8 +54,61 @@ void main() {
     if (dot(n, toEye) < 0.0) n = -n;
     const vec3 toLight = normalize(vec3(0.35, 0.8, -0.55));  // from above, front right
     float light = 0.22 + 0.55 * max(dot(n, toLight), 0.0) + 0.23 * max(dot(n, toEye), 0.0);
-    vec3 base = uTextured ? texture(uTexture, vUV).rgb : uColor;
-    fragColor = vec4(base * light, 1.0);
+    vec3 base = uVertexColors ? vColor : uTextured ? texture(uTexture, vUV).rgb : uColor;
+    fragColor = vec4(base * light, uOpacity);
+}
+)";
+
+// asa34 on: per-pixel Blinn-Phong. Each light adds diffuse * (n . l) and, for the
+// half vector h between the light and the eye, specular * (n . h)^shininess.
+const char* kLitFragment = R"(#version 330 core
+in vec3 vWorld;
+in vec2 vUV;
+in vec3 vColor;
+in vec3 vNormal;
+uniform vec3 uEye;
+uniform vec3 uColor;
+uniform bool uTextured;
+uniform bool uVertexColors;
+uniform float uOpacity;
+uniform sampler2D uTexture;
+uniform vec3 uAmbient;
+uniform vec3 uSpecular;
+uniform float uShininess;
+uniform vec3 uAmbientLight;
+const int kMaxLights = 8;
+uniform int uLightCount;
+uniform int uLightKind[kMaxLights];  // 0 omni, 1 spot, 2 directional, 3 at the eye
+uniform vec3 uLightColor[kMaxLights];
+uniform vec3 uLightPosition[kMaxLights];
+uniform vec3 uLightDirection[kMaxLights];
+uniform vec2 uLightCone[kMaxLights];  // cosines of the hotspot and the falloff
+out vec4 fragColor;
+void main() {
+    vec3 toEye = normalize(uEye - vWorld);
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing) n = -n;  // a face seen from behind (two-sided parts)
+    vec3 base = uVertexColors ? vColor : uTextured ? texture(uTexture, vUV).rgb : uColor;
+    vec3 ambient = uTextured || uVertexColors ? base : uAmbient;
+    vec3 color = ambient * uAmbientLight;
+    for (int i = 0; i < uLightCount; ++i) {
+        vec3 toLight;
+        float amount = 1.0;
+        if (uLightKind[i] == 2) {
+            toLight = -uLightDirection[i];
+        } else {
+            vec3 position = uLightKind[i] == 3 ? uEye : uLightPosition[i];
+            toLight = normalize(position - vWorld);
+            if (uLightKind[i] == 1)
+                amount = smoothstep(uLightCone[i].y, uLightCone[i].x, dot(-toLight, uLightDirection[i]));
+        }
+        float diffuse = max(dot(n, toLight), 0.0);
+        if (diffuse <= 0.0) continue;
+        vec3 h = normalize(toLight + toEye);
+        float highlight = pow(max(dot(n, h), 0.0), uShininess);
+        color += amount * uLightColor[i] * (base * diffuse + uSpecular * highlight);
+    }
+    fragColor = vec4(color, uOpacity);
 }
 )";
 
@@ -98,58 +164,172 @@ void GpuMesh::Realize() const {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, position)));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, color)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, normal)));
     glBindVertexArray(0);
     pendingVertices_ = {};
     pendingIndices_ = {};
 }
 
-void GpuMesh::Draw() const {
-    if (indexCount_ == 0) return;
+void GpuMesh::Draw() const { Draw(0, std::size_t(indexCount_)); }
+
+void GpuMesh::Draw(std::size_t firstIndex, std::size_t count) const {
+    if (firstIndex >= std::size_t(indexCount_) || count == 0) return;
+    count = std::min(count, std::size_t(indexCount_) - firstIndex);
     if (vao_ == 0) Realize();
     glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(firstIndex * sizeof(std::uint32_t)));
     glBindVertexArray(0);
 }
 
-Renderer::Renderer() {
-    program_ = BuildProgram(kMeshVertex, kMeshFragment);
-    worldLoc_ = glGetUniformLocation(program_, "uWorld");
-    viewProjLoc_ = glGetUniformLocation(program_, "uViewProj");
-    eyeLoc_ = glGetUniformLocation(program_, "uEye");
-    colorLoc_ = glGetUniformLocation(program_, "uColor");
-    texturedLoc_ = glGetUniformLocation(program_, "uTextured");
-    glUseProgram(program_);
-    glUniform1i(glGetUniformLocation(program_, "uTexture"), 0);  // texture unit 0
+Renderer::Program Renderer::Build(const char* fragmentSource) {
+    Program p;
+    p.id = BuildProgram(kMeshVertex, fragmentSource);
+    auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+    p.world = at("uWorld");
+    p.normalMatrix = at("uNormalMatrix");
+    p.viewProj = at("uViewProj");
+    p.eye = at("uEye");
+    p.color = at("uColor");
+    p.textured = at("uTextured");
+    p.uvTransform = at("uUvTransform");
+    p.vertexColors = at("uVertexColors");
+    p.opacity = at("uOpacity");
+    p.ambient = at("uAmbient");
+    p.specular = at("uSpecular");
+    p.shininess = at("uShininess");
+    p.ambientLight = at("uAmbientLight");
+    p.lightCount = at("uLightCount");
+    p.lightKind = at("uLightKind");
+    p.lightColor = at("uLightColor");
+    p.lightPosition = at("uLightPosition");
+    p.lightDirection = at("uLightDirection");
+    p.lightCone = at("uLightCone");
+    glUseProgram(p.id);
+    glUniform1i(at("uTexture"), 0);  // texture unit 0
     glUseProgram(0);
+    return p;
 }
 
-Renderer::~Renderer() { glDeleteProgram(program_); }
+Renderer::Renderer() { flat_ = Build(kMeshFragment); }
+
+Renderer::~Renderer() {
+    glDeleteProgram(flat_.id);
+    if (lit_.id) glDeleteProgram(lit_.id);
+}
 
 void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe) {
-    glUseProgram(program_);
-    glm::mat4 viewProj = projection * view;
-    glUniformMatrix4fv(viewProjLoc_, 1, GL_FALSE, glm::value_ptr(viewProj));
-    glUniform3fv(eyeLoc_, 1, glm::value_ptr(eye));
+    viewProj_ = projection * view;
+    eye_ = eye;
+    current_ = nullptr;
+    Use(flat_);
     glPolygonMode(GL_FRONT_AND_BACK, wireframe ? GL_LINE : GL_FILL);
 }
 
-void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture) {
-    glUniformMatrix4fv(worldLoc_, 1, GL_FALSE, glm::value_ptr(world));
-    glUniform3fv(colorLoc_, 1, glm::value_ptr(color));
-    bool textured = texture != nullptr && !texture->Empty();
-    glUniform1i(texturedLoc_, textured ? 1 : 0);
+// Makes `program` current with the scene's camera (and, for the lit one, the lights).
+void Renderer::Use(const Program& program) {
+    if (current_ == &program) return;
+    current_ = &program;
+    glUseProgram(program.id);
+    glUniformMatrix4fv(program.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj_));
+    glUniform3fv(program.eye, 1, glm::value_ptr(eye_));
+    if (&program != &lit_) return;
+    constexpr int kMaxLights = 8;  // as in kLitFragment
+    int count = int(std::min<std::size_t>(lights_.size(), kMaxLights));
+    glUniform1i(program.lightCount, count);
+    glUniform3fv(program.ambientLight, 1, glm::value_ptr(ambientLight_));
+    int kinds[kMaxLights];
+    glm::vec3 colors[kMaxLights], positions[kMaxLights], directions[kMaxLights];
+    glm::vec2 cones[kMaxLights];
+    for (int i = 0; i < count; ++i) {
+        const Light& light = lights_[std::size_t(i)];
+        kinds[i] = int(light.kind);
+        colors[i] = light.color;
+        positions[i] = light.position;
+        directions[i] = glm::normalize(light.direction);
+        cones[i] = glm::vec2(light.hotspotCos, light.falloffCos);
+    }
+    if (count == 0) return;
+    glUniform1iv(program.lightKind, count, kinds);
+    glUniform3fv(program.lightColor, count, glm::value_ptr(colors[0]));
+    glUniform3fv(program.lightPosition, count, glm::value_ptr(positions[0]));
+    glUniform3fv(program.lightDirection, count, glm::value_ptr(directions[0]));
+    glUniform2fv(program.lightCone, count, glm::value_ptr(cones[0]));
+}
+
+void Renderer::Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
+    Use(program);
+    glUniformMatrix4fv(program.world, 1, GL_FALSE, glm::value_ptr(world));
+    if (program.normalMatrix >= 0) {
+        glm::mat3 normalMatrix = NormalMatrix(world);
+        glUniformMatrix3fv(program.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    }
+    glUniform3fv(program.color, 1, glm::value_ptr(surface.diffuse));
+    glUniformMatrix3fv(program.uvTransform, 1, GL_FALSE, glm::value_ptr(surface.uvTransform));
+    glUniform1i(program.vertexColors, surface.hasVertexColors && showVertexColors ? 1 : 0);
+    glUniform1f(program.opacity, surface.opacity);
+    if (&program == &lit_) {
+        glUniform3fv(program.ambient, 1, glm::value_ptr(surface.ambient));
+        glUniform3fv(program.specular, 1, glm::value_ptr(surface.specular));
+        glUniform1f(program.shininess, surface.shininess);
+    }
+    bool textured = surface.texture != nullptr && !surface.texture->Empty();
+    glUniform1i(program.textured, textured ? 1 : 0);
     if (textured) {
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, texture->Id());
+        glBindTexture(GL_TEXTURE_2D, surface.texture->Id());
     }
-    mesh.Draw();
+    bool blended = surface.opacity < 1.0f;
+    if (blended) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    }
+    if (surface.indexCount == 0) mesh.Draw();
+    else mesh.Draw(surface.firstIndex, surface.indexCount);
+    if (blended) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture) {
+    Surface surface;
+    surface.diffuse = color;
+    surface.texture = texture;
+    Draw(flat_, mesh, world, surface);
+}
+
+void Renderer::DrawSurface(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
+    Draw(flat_, mesh, world, surface);
+}
+
+void Renderer::SetLights(const std::vector<Light>& lights, const glm::vec3& ambientLight) {
+    lights_ = lights;
+    ambientLight_ = ambientLight;
+    if (current_ == &lit_) current_ = nullptr;  // upload them on the next DrawLit
+}
+
+void Renderer::DrawLit(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
+    if (flatShading) {
+        Draw(flat_, mesh, world, surface);
+        return;
+    }
+    if (lit_.id == 0) lit_ = Build(kLitFragment);  // built when first needed: earlier steps never build it
+    Draw(lit_, mesh, world, surface);
 }
 
 void Renderer::EndScene() {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glUseProgram(0);
+    current_ = nullptr;
 }
+
+glm::mat3 NormalMatrix(const glm::mat4& world) { return glm::transpose(glm::inverse(glm::mat3(world))); }
 
 void SetLessonRenderState() {
     glEnable(GL_DEPTH_TEST);

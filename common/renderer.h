@@ -6,6 +6,7 @@
 // derivatives of its position, so the shape reads as soon as the positions are right.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,32 @@ namespace ase {
 struct RenderVertex {
     glm::vec3 position;
     glm::vec2 uv{0.0f};
+    glm::vec3 color{1.0f};   // asa33 on: a vertex colour (white where the file has none)
+    glm::vec3 normal{0.0f};  // asa34 on: the vertex normal, for lit drawing
+};
+
+// asa33 on: what one range of a mesh's triangles is drawn with. DrawMesh is a Surface
+// of the whole mesh with a colour or a texture and nothing else.
+struct Surface {
+    std::size_t firstIndex = 0, indexCount = 0;  // the range of the mesh's indices (count 0: all)
+    glm::vec3 diffuse{0.8f};          // the colour where there is no texture
+    const Texture* texture = nullptr; // replaces the diffuse colour
+    glm::mat3 uvTransform{1.0f};      // the texture is sampled at uvTransform * (u, v, 1)
+    bool hasVertexColors = false;     // the mesh's vertices carry colours of their own
+    float opacity = 1.0f;             // 1 - transparency (below 1: blended)
+    // asa34 on, for DrawLit: Blinn-Phong.
+    glm::vec3 ambient{0.0f};          // the colour in ambient light
+    glm::vec3 specular{0.0f};         // the highlight's colour (already times its strength)
+    float shininess = 1.0f;           // the highlight's exponent
+};
+
+// asa34 on: a light, in world space.
+struct Light {
+    enum Kind { kOmni, kSpot, kDirectional, kHead } kind = kOmni;  // kHead: at the eye
+    glm::vec3 color{1.0f};          // colour times intensity
+    glm::vec3 position{0.0f};       // omni and spot
+    glm::vec3 direction{0, -1, 0};  // spot and directional: the way the light travels
+    float hotspotCos = 1.0f, falloffCos = 0.0f;  // spot: full inside the hotspot, none outside the falloff
 };
 
 // Vertex and index buffers of one mesh on the GPU (owns them; move-only). Upload
@@ -36,6 +63,7 @@ public:
 
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
     void Draw() const;  // indexed triangles
+    void Draw(std::size_t firstIndex, std::size_t count) const;  // asa33 on: a range of them
 
 private:
     void Release();
@@ -57,12 +85,40 @@ public:
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
     // Draws with a flat colour, or with a texture (which then replaces the colour).
     void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
+    // asa33 on: a range of the mesh with its own colour or texture, texture placement and
+    // vertex colours (shown when showVertexColors is set), flat-shaded as DrawMesh.
+    void DrawSurface(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
+    // asa34 on: per-pixel Blinn-Phong from the vertex normals and the lights of SetLights
+    // (DrawSurface instead while flatShading is set).
+    void SetLights(const std::vector<Light>& lights, const glm::vec3& ambientLight);
+    void DrawLit(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
     void EndScene();
 
+    bool showVertexColors = false;  // asa33 on: vertex colours instead of the material's (a step option)
+    bool flatShading = false;       // asa34 on: the viewer's toggle (key N, or --flat)
+
 private:
-    GLuint program_ = 0;
-    GLint worldLoc_ = -1, viewProjLoc_ = -1, eyeLoc_ = -1, colorLoc_ = -1, texturedLoc_ = -1;
+    struct Program {
+        GLuint id = 0;
+        GLint world = -1, normalMatrix = -1, viewProj = -1, eye = -1, color = -1, textured = -1, uvTransform = -1,
+              vertexColors = -1, opacity = -1, ambient = -1, specular = -1, shininess = -1, ambientLight = -1,
+              lightCount = -1, lightKind = -1, lightColor = -1, lightPosition = -1, lightDirection = -1, lightCone = -1;
+    };
+    static Program Build(const char* fragmentSource);
+    void Use(const Program& program);
+    void Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
+    Program flat_, lit_;
+    const Program* current_ = nullptr;
+    glm::mat4 viewProj_{1.0f};
+    glm::vec3 eye_{0.0f};
+    std::vector<Light> lights_;
+    glm::vec3 ambientLight_{0.0f};
 };
+
+// asa34 on: the matrix that moves normals with `world`: the inverse transpose of its 3x3 part.
+// For a rotation it is the rotation itself; where the matrix scales unevenly it keeps normals
+// at right angles to the surface, and where it mirrors it turns them as the surface turns.
+glm::mat3 NormalMatrix(const glm::mat4& world);
 
 // Render state every frame starts from: depth test, back faces culled, and
 // clockwise front faces as in Direct3D (see camera.h and docs/conventions.md).

@@ -44,6 +44,7 @@ public:
     OrbitCamera& Camera() { return camera_; }
     bool wireframe = false;
     bool showGrid = true;
+    bool flatShading = false;  // key N: the renderer's flatShading (asa34 on lights; earlier steps draw flat anyway)
 
 private:
     StepInfo step_;

@@ -161,6 +161,8 @@ class Material:
     shine_strength: float = 0.0
     self_illum: float = 0.0
     diffuse_map: Optional[Map] = None
+    # A Multi/Sub-Object material: its sub-materials, chosen per face by *MESH_MTLID.
+    submaterials: List["Material"] = field(default_factory=list)
 
 
 @dataclass
@@ -305,27 +307,39 @@ def write_map_diffuse(w: AseWriter, m: Map):
         w.line("*BITMAP_FILTER Pyramidal")
 
 
+def write_material_body(w: AseWriter, m: Material):
+    """The inside of a *MATERIAL or *SUBMATERIAL block."""
+    w.line('*MATERIAL_NAME "%s"' % m.name)
+    w.line('*MATERIAL_CLASS "%s"' % ("Multi/Sub-Object" if m.submaterials else "Standard"))
+    w.line("*MATERIAL_AMBIENT " + f4s(m.ambient))
+    w.line("*MATERIAL_DIFFUSE " + f4s(m.diffuse))
+    w.line("*MATERIAL_SPECULAR " + f4s(m.specular))
+    w.line("*MATERIAL_SHINE " + f4(m.shine))
+    w.line("*MATERIAL_SHINESTRENGTH " + f4(m.shine_strength))
+    w.line("*MATERIAL_TRANSPARENCY 0.0000")
+    w.line("*MATERIAL_WIRESIZE 1.0000")
+    if m.submaterials:
+        # As in the corpus's Multi/Sub-Object materials: the count, then the numbered blocks.
+        w.line("*NUMSUBMTLS %d" % len(m.submaterials))
+        for k, sub in enumerate(m.submaterials):
+            with w.block("*SUBMATERIAL %d" % k):
+                write_material_body(w, sub)
+        return
+    w.line("*MATERIAL_SHADING Blinn")
+    w.line("*MATERIAL_XP_FALLOFF 0.0000")
+    w.line("*MATERIAL_SELFILLUM " + f4(m.self_illum))
+    w.line("*MATERIAL_FALLOFF In")
+    w.line("*MATERIAL_XP_TYPE Filter")
+    if m.diffuse_map:
+        write_map_diffuse(w, m.diffuse_map)
+
+
 def write_material_list(w: AseWriter, materials: Sequence[Material]):
     with w.block("*MATERIAL_LIST"):
         w.line("*MATERIAL_COUNT %d" % len(materials))
         for i, m in enumerate(materials):
             with w.block("*MATERIAL %d" % i):
-                w.line('*MATERIAL_NAME "%s"' % m.name)
-                w.line('*MATERIAL_CLASS "Standard"')
-                w.line("*MATERIAL_AMBIENT " + f4s(m.ambient))
-                w.line("*MATERIAL_DIFFUSE " + f4s(m.diffuse))
-                w.line("*MATERIAL_SPECULAR " + f4s(m.specular))
-                w.line("*MATERIAL_SHINE " + f4(m.shine))
-                w.line("*MATERIAL_SHINESTRENGTH " + f4(m.shine_strength))
-                w.line("*MATERIAL_TRANSPARENCY 0.0000")
-                w.line("*MATERIAL_WIRESIZE 1.0000")
-                w.line("*MATERIAL_SHADING Blinn")
-                w.line("*MATERIAL_XP_FALLOFF 0.0000")
-                w.line("*MATERIAL_SELFILLUM " + f4(m.self_illum))
-                w.line("*MATERIAL_FALLOFF In")
-                w.line("*MATERIAL_XP_TYPE Filter")
-                if m.diffuse_map:
-                    write_map_diffuse(w, m.diffuse_map)
+                write_material_body(w, m)
 
 
 def write_node_tm(w: AseWriter, obj: Union[GeomObject, HelperObject]):
@@ -876,7 +890,10 @@ def teapot_mesh(size: float, steps: int) -> Mesh:
 # The orientation texture: a 24-bit BMP written by hand
 # ---------------------------------------------------------------------------
 
-FONT_5X7 = {  # just the letters the texture needs
+FONT_5X7 = {  # just the letters and digits the textures need
+    "0": [".###.", "#...#", "#..##", "#.#.#", "##..#", "#...#", ".###."],
+    "1": ["..#..", ".##..", "..#..", "..#..", "..#..", "..#..", ".###."],
+    "2": [".###.", "#...#", "....#", "...#.", "..#..", ".#...", "#####"],
     "B": ["####.", "#...#", "#...#", "####.", "#...#", "#...#", "####."],
     "L": ["#....", "#....", "#....", "#....", "#....", "#....", "#####"],
     "R": ["####.", "#...#", "#...#", "####.", "#.#..", "#..#.", "#...#"],
@@ -1257,6 +1274,45 @@ def make_textured():
               ExportOptions(mapping=True, vertex_colors=True, normals=True))
 
 
+def make_digit_image(file_name, digit, color):
+    """128x128: one big white digit, outlined in black, on a coloured ground."""
+    image = Image(128, 128, color)
+    image.draw_text(digit, 64, 64, pixel=12, color=WHITE, outline=3)
+    image.save_bmp(file_name)
+
+
+def make_submaterial():
+    """A 60-unit cube with a Multi/Sub-Object material of 4 sub-materials (lesson 3.3).
+
+    Sub-materials 0, 1 and 2 map an image of their own number (red "0", green
+    "1", blue "2"); sub-material 3 has no map, only a yellow diffuse colour.
+    Each side of the box has its own *MESH_MTLID, and three of them are beyond
+    the count, so they show the modulo Max takes (id mod 4):
+
+        side    top  front  left    right  back  bottom
+        id        5      6  3       4      0     1
+        shows     1      2  yellow  0      0     1
+
+    The lesson's camera sees the top, the front and the left side.
+    """
+    colors = [(200, 40, 40), (40, 150, 50), (40, 70, 200)]
+    subs = []
+    for k, c in enumerate(colors):
+        make_digit_image("asa00_sub%d.bmp" % k, str(k), c)
+        subs.append(Material("Sub_%d" % k, ambient=(0.5882, 0.5882, 0.5882), diffuse=(0.5882, 0.5882, 0.5882),
+                             diffuse_map=Map("Map #%d" % (k + 1), r"C:\3dsmax\maps\asa00_sub%d.bmp" % k)))
+    subs.append(default_material("Sub_3_Yellow", (0.9020, 0.7843, 0.0784)))
+    material = Material("Sub_Ids", ambient=(0.5882, 0.5882, 0.5882), diffuse=(0.5882, 0.5882, 0.5882),
+                        submaterials=subs)
+    mesh = max_box(60, 60, 60, mapping=True)
+    # max_box's sides in order: bottom, top, front, right, back, left; two faces each.
+    for side, mtlid in enumerate((1, 5, 6, 4, 0, 3)):
+        for face in mesh.faces[2 * side:2 * side + 2]:
+            face.mtlid = mtlid
+    write_ase("asa00_submaterial.ASE", [material], [GeomObject("Box01", mesh, material_ref=0)],
+              ExportOptions(mapping=True, vertex_colors=True, normals=True))
+
+
 def make_robot_arm():
     """An animated robot arm: a hierarchy of 9 nodes, one of them a Dummy.
 
@@ -1346,6 +1402,7 @@ def main():
     make_robot()
     make_textured()
     make_robot_arm()
+    make_submaterial()
 
 
 if __name__ == "__main__":

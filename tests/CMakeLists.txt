@@ -135,6 +135,12 @@ foreach(step IN LISTS ASE_STEPS)
   if(number GREATER_EQUAL 25)
     list(APPEND unit_sources unit/animation_test.cpp)
   endif()
+  if(number GREATER_EQUAL 33)
+    list(APPEND unit_sources unit/material_test.cpp)  # asa33 (section 3.3): sub-materials
+  endif()
+  if(number GREATER_EQUAL 34)
+    list(APPEND unit_sources unit/light_test.cpp)  # asa34 (section 3.4): normals and lights
+  endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")

@@ -1,0 +1,173 @@
+// asa33_material - section 3.3: materials and sub-materials.
+//
+// Until now a mesh was drawn in one colour or one texture: a Multi/Sub-Object material
+// showed its first sub-material only. Now every face's *MESH_MTLID picks its
+// sub-material (modulo their number, as Max does), each mesh is drawn in one range of
+// faces a sub-material (material_draw.cpp), each with its own colour or map, the map
+// placed by its offset, tiling and angle; the parser (ase_submaterial.cpp) reads the
+// whole material and the mesh's vertex colours, which --vertex-colors shows.
+//
+//   asa33_material [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
+//                  [--frame N | --time SECONDS] [--vertex-colors] [--print-materials] [--print-...]
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "animation.h"
+#include "ase_data.h"
+#include "material_draw.h"
+#include "common/app.h"
+#include "common/options.h"
+#include "model.h"
+
+namespace {
+
+// --print-tm: every node with its parent, world and local matrix, as D3DX rows.
+void PrintMatrices(const ase::AseFile& file) {
+    for (const ase::AseNode& node : file.nodes) {
+        const char* parent = node.parent >= 0 ? file.nodes[size_t(node.parent)].name.c_str() : "(root)";
+        std::printf("%s  %s  parent %s\n", node.kind.c_str(), node.name.c_str(), parent);
+        for (int row = 0; row < 4; ++row)
+            std::printf("    world %10.4f %10.4f %10.4f %10.4f    local %10.4f %10.4f %10.4f %10.4f\n",
+                        node.tmWorld[row][0], node.tmWorld[row][1], node.tmWorld[row][2], node.tmWorld[row][3],
+                        node.tmLocal[row][0], node.tmLocal[row][1], node.tmLocal[row][2], node.tmLocal[row][3]);
+    }
+}
+
+// --print-scene: the scene's timing, and where --frame or --time falls in it.
+void PrintScene(const ase::AseScene& scene, const ase::ViewerOptions& options) {
+    const ase::Timeline times = scene.Times();
+    double seconds = options.seconds ? *options.seconds : options.frame ? times.SecondsAt(*options.frame) : 0.0;
+    double tick = times.TickAt(seconds);
+    std::printf("frames %d to %d, %d frames a second, %d ticks a frame: %.4f seconds\n", scene.firstFrame,
+                scene.lastFrame, scene.frameSpeed, scene.ticksPerFrame,
+                times.Length());
+    std::printf("%.4f seconds after the first frame = frame %.4f = tick %.1f\n", seconds, times.FrameAtTick(tick), tick);
+}
+
+// --print-tracks: per animated node, what each track holds; the last rotation as
+// an axis and angle (in Direct3D's axes, right-handed radians as GLM gives them).
+template <class Keys>
+void PrintTrack(const char* what, const Keys& keys) {
+    if (keys.empty()) {
+        std::printf("    %-8s none\n", what);
+        return;
+    }
+    std::printf("    %-8s %5zu sample%s, ticks %d to %d\n", what, keys.size(), keys.size() == 1 ? " " : "s",
+                keys.front().tick, keys.back().tick);
+}
+
+void PrintTracks(const ase::AseFile& file) {
+    for (const ase::AseNode& node : file.nodes) {
+        if (node.track.Empty()) continue;
+        std::printf("%s\n", node.name.c_str());
+        PrintTrack("position", node.track.position);
+        PrintTrack("rotation", node.track.rotation);
+        PrintTrack("scale", node.track.scale);
+        if (!node.track.rotation.empty()) {
+            glm::quat last = node.track.rotation.back().rotation;
+            glm::vec3 axis = glm::normalize(glm::axis(last));  // glm::axis loses length for tiny angles
+            std::printf("    last rotation %.4f rad about (%.4f, %.4f, %.4f)\n", glm::angle(last), axis.x, axis.y, axis.z);
+        }
+    }
+}
+
+// asa33 --print-materials: every material and sub-material, and how many faces of each
+// geometry use each one (ids taken modulo the sub-material count).
+void PrintMaterial(const ase::AseMaterial& m, const std::string& label) {
+    std::printf("%s \"%s\"  diffuse %.4f %.4f %.4f  ambient %.4f %.4f %.4f  specular %.4f %.4f %.4f\n", label.c_str(),
+                m.name.c_str(), m.diffuse[0], m.diffuse[1], m.diffuse[2], m.ambient[0], m.ambient[1], m.ambient[2],
+                m.specular[0], m.specular[1], m.specular[2]);
+    std::printf("    shine %.4f  strength %.4f  transparency %.4f", m.shine, m.shineStrength, m.transparency);
+    if (!m.bitmap.empty())
+        std::printf("  map \"%s\" offset %.4f %.4f tiling %.4f %.4f angle %.4f", m.bitmap.c_str(), m.uv.uOffset,
+                    m.uv.vOffset, m.uv.uTiling, m.uv.vTiling, m.uv.angle);
+    std::printf("\n");
+}
+
+void PrintMaterials(const ase::AseFile& file) {
+    for (size_t i = 0; i < file.materials.size(); ++i) {
+        const ase::AseMaterial& top = file.materials[i];
+        PrintMaterial(top, "material " + std::to_string(i));
+        for (size_t k = 0; k < top.submaterials.size(); ++k)
+            PrintMaterial(top.submaterials[k], "  sub-material " + std::to_string(k));
+    }
+    for (const ase::AseMesh& mesh : file.geometries) {
+        std::printf("%s: material %d", mesh.nodeName.c_str(), mesh.materialRef);
+        if (mesh.materialRef >= 0) {
+            const ase::AseMaterial& top = file.materials[size_t(mesh.materialRef)];
+            std::vector<int> faces(top.submaterials.empty() ? 1 : top.submaterials.size(), 0);
+            for (int id : mesh.faceMtlIds) ++faces[size_t(ase::SubmaterialOf(top, id))];
+            std::printf(", faces a range:");
+            for (size_t k = 0; k < faces.size(); ++k) std::printf(" %d", faces[k]);
+        }
+        std::printf("%s\n", mesh.cfaces.empty() ? "" : ", vertex colours");
+    }
+}
+
+class ModelViewer : public ase::Lesson {
+public:
+    // --- Commands that only print -----------------------------------------------
+    bool RunCommand(ase::Context& context, int& exitCode) override {
+        if (context.HasOption("--print-tm")) {
+            PrintMatrices(ase::LoadAseFile(context.ModelPath()));
+        } else if (context.HasOption("--print-scene")) {
+            PrintScene(ase::LoadAseFile(context.ModelPath()).scene, context.Options());
+        } else if (context.HasOption("--print-tracks")) {
+            PrintTracks(ase::LoadAseFile(context.ModelPath()));
+        } else if (context.HasOption("--print-materials")) {
+            PrintMaterials(ase::LoadAseFile(context.ModelPath()));
+        } else if (context.HasOption("--check")) {
+            exitCode = ase::CheckAgainstFile(ase::LoadAseFile(context.ModelPath()), stdout);
+            return true;
+        } else if (context.HasOption("--print-world")) {
+            std::string text = context.Option("--print-world");
+            std::optional<double> frame = ase::ToNumber(text);
+            if (!frame) throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
+            ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), *frame, stdout);
+        } else {
+            return false;
+        }
+        exitCode = 0;
+        return true;
+    }
+
+    // --- Init: the creation function loads the model --------------------------
+    void Init(ase::Context& context) override {
+        model_ = ase::CreateModel(context.ModelPath());
+        vertexColors_ = context.HasOption("--vertex-colors");  // asa33
+        context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
+        // asa23 (section 2.2): the driver's clock runs over the scene's frames.
+        context.SetTimeline(model_->SceneTimeline());
+    }
+
+    // --- FrameMove and Render: passed on to the model --------------------------
+    void FrameMove(double seconds) override { model_->FrameMove(seconds); }
+    void Render(ase::Renderer& renderer) override {
+        renderer.showVertexColors = vertexColors_;
+        model_->Render(renderer);
+    }
+
+    // --- Destroy ---------------------------------------------------------------
+    void Destroy() override { model_.reset(); }
+
+private:
+    std::unique_ptr<ase::IModel> model_;
+    bool vertexColors_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ModelViewer lesson;
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_submaterial.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
+                                                              {"--print-scene", "", "print the scene's timing and exit"},
+                                                              {"--print-tracks", "", "summarise each node's tracks and exit"},
+                                                              {"--check", "", "prove the pose at the first frame against the file; exit 0 or 1"},
+                                                              {"--print-world", "FRAME", "print each node's world matrix at FRAME and exit"},
+                                                              {"--print-materials", "", "print every material and sub-material and the faces that use each; exit"},
+                                                              {"--vertex-colors", "", "show the vertex colours instead of the materials"}}};
+    return ase::RunViewer(argc, argv, step, lesson);
+}

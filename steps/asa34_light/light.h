@@ -1,0 +1,26 @@
+// light.h - asa34 (section 3.4): the scene's lights at the current pose, for the renderer.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ase_data.h"
+#include "common/renderer.h"
+
+namespace ase {
+
+// The ambient light every lit picture has: Max's *SCENE_AMBIENT_STATIC is black in most files,
+// which leaves the side away from the lights black; this grey keeps it readable.
+constexpr float kAmbientLight = 0.2f;
+
+// Each *LIGHTOBJECT that is on, placed by its node's world matrix at this pose (`worlds`, one a
+// node: so a light with tracks moves). A light shines along its local -Z axis (Max's), which
+// is (0, -1, 0) in the lesson's axes. A file without lights gets one head light, at the eye.
+std::vector<Light> SceneLights(const AseFile& file, const std::vector<glm::mat4>& worlds);
+
+// The diffuse and specular amount a light gives a surface point (what the lit shader
+// computes), for the tests: normal and vectors in world space.
+float Lambert(const glm::vec3& normal, const glm::vec3& toLight);
+
+}  // namespace ase

@@ -1,0 +1,140 @@
+// normals.cpp - asa34 (section 3.4): normals from smoothing groups, and the lit render arrays.
+#include "normals.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <tuple>
+
+namespace ase {
+
+namespace {
+glm::vec3 Position(const AseMesh& mesh, int v) {
+    const AseVertex& p = mesh.vertices[std::size_t(v)];
+    return glm::vec3(p.x, p.y, p.z);
+}
+
+// The corners of face i as stored (a, b, c): vertex indices.
+std::array<int, 3> Corners(const AseFace& f) { return {f.a, f.b, f.c}; }
+
+// The face's angle at corner k, in radians.
+float CornerAngle(const AseMesh& mesh, std::size_t face, int k) {
+    std::array<int, 3> c = Corners(mesh.faces[face]);
+    glm::vec3 p = Position(mesh, c[std::size_t(k)]);
+    glm::vec3 e1 = Position(mesh, c[std::size_t((k + 1) % 3)]) - p, e2 = Position(mesh, c[std::size_t((k + 2) % 3)]) - p;
+    float l1 = glm::length(e1), l2 = glm::length(e2);
+    if (l1 <= 0 || l2 <= 0) return 0;
+    return std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
+}
+
+double AngleDegrees(glm::vec3 a, glm::vec3 b) {
+    float la = glm::length(a), lb = glm::length(b);
+    if (la <= 0 || lb <= 0) return 180.0;
+    return glm::degrees(std::acos(std::clamp(double(glm::dot(a, b)) / (double(la) * lb), -1.0, 1.0)));
+}
+}  // namespace
+
+glm::vec3 FaceNormal(const AseMesh& mesh, std::size_t face) {
+    const AseFace& f = mesh.faces[face];
+    // Stored a, b, c are the file's A, C, B in x, z, y: this cross product is Max's outward
+    // (B - A) x (C - A), read x, z, y like a normal of the file.
+    glm::vec3 n = glm::cross(Position(mesh, f.b) - Position(mesh, f.a), Position(mesh, f.c) - Position(mesh, f.a));
+    float length = glm::length(n);
+    return length > 0 ? n / length : glm::vec3(0, 1, 0);
+}
+
+std::vector<glm::vec3> SmoothingNormals(const AseMesh& mesh) {
+    std::size_t count = mesh.faces.size();
+    std::vector<glm::vec3> faceNormals(count);
+    for (std::size_t i = 0; i < count; ++i) faceNormals[i] = FaceNormal(mesh, i);
+    // The faces around each vertex, with their angle there.
+    std::vector<std::vector<std::pair<std::size_t, float>>> around(mesh.vertices.size());
+    for (std::size_t i = 0; i < count; ++i) {
+        std::array<int, 3> c = Corners(mesh.faces[i]);
+        for (int k = 0; k < 3; ++k) around[std::size_t(c[std::size_t(k)])].push_back({i, CornerAngle(mesh, i, k)});
+    }
+    std::vector<glm::vec3> normals(count * 3);
+    for (std::size_t i = 0; i < count; ++i) {
+        unsigned groups = mesh.faceSmoothing.empty() ? 0 : mesh.faceSmoothing[i];
+        std::array<int, 3> c = Corners(mesh.faces[i]);
+        for (int k = 0; k < 3; ++k) {
+            glm::vec3 sum(0.0f);
+            if (groups != 0) {
+                for (auto [j, angle] : around[std::size_t(c[std::size_t(k)])])
+                    if (mesh.faceSmoothing[j] & groups) sum += angle * faceNormals[j];
+            }
+            float length = glm::length(sum);
+            normals[i * 3 + std::size_t(k)] = length > 1e-12f ? sum / length : faceNormals[i];
+        }
+    }
+    return normals;
+}
+
+std::vector<glm::vec3> CornerNormals(const AseMesh& mesh, bool fromSmoothingGroups) {
+    if (!fromSmoothingGroups && mesh.cornerNormals.size() == mesh.faces.size() * 3 && !mesh.faces.empty()) {
+        std::vector<glm::vec3> normals = mesh.cornerNormals;
+        for (std::size_t i = 0; i < normals.size(); ++i) {
+            float length = glm::length(normals[i]);
+            normals[i] = length > 0 ? normals[i] / length : FaceNormal(mesh, i / 3);
+        }
+        return normals;
+    }
+    return SmoothingNormals(mesh);
+}
+
+NormalAgreement CompareNormals(const AseMesh& mesh, const glm::mat3& toFileSpace) {
+    NormalAgreement result;
+    if (mesh.cornerNormals.size() != mesh.faces.size() * 3) return result;
+    std::vector<glm::vec3> computed = SmoothingNormals(mesh);
+    double sum = 0;
+    for (std::size_t i = 0; i < computed.size(); ++i) {
+        double angle = AngleDegrees(mesh.cornerNormals[i], toFileSpace * computed[i]);
+        if (mesh.faceSmoothing[i / 3] != 0) {
+            ++result.corners;
+            sum += angle;
+            result.largest = std::max(result.largest, angle);
+        } else {
+            ++result.flatCorners;
+            result.largestFlat = std::max(result.largestFlat, angle);
+        }
+    }
+    if (result.corners > 0) result.mean = sum / double(result.corners);
+    return result;
+}
+
+void BuildLitArrays(const AseMesh& mesh, const std::vector<glm::vec3>& normals, std::vector<RenderVertex>& vertices,
+                    std::vector<std::uint32_t>& indices) {
+    using Key = std::tuple<int, int, int, std::uint32_t, std::uint32_t, std::uint32_t>;
+    std::map<Key, std::uint32_t> made;
+    auto bits = [](float f) {
+        std::uint32_t b;
+        std::memcpy(&b, &f, sizeof b);
+        return b;
+    };
+    bool textured = !mesh.tfaces.empty(), colored = !mesh.cfaces.empty();
+    for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+        std::array<int, 3> p = Corners(mesh.faces[i]);
+        std::array<int, 3> t = textured ? Corners(mesh.tfaces[i]) : std::array<int, 3>{-1, -1, -1};
+        std::array<int, 3> c = colored ? Corners(mesh.cfaces[i]) : std::array<int, 3>{-1, -1, -1};
+        for (std::size_t k = 0; k < 3; ++k) {
+            glm::vec3 n = normals[i * 3 + k];
+            auto [it, added] = made.try_emplace(Key{p[k], t[k], c[k], bits(n.x), bits(n.y), bits(n.z)},
+                                                std::uint32_t(vertices.size()));
+            if (added) {
+                RenderVertex r{Position(mesh, p[k])};
+                if (t[k] >= 0) r.uv = glm::vec2(mesh.tvertices[std::size_t(t[k])].u, mesh.tvertices[std::size_t(t[k])].v);
+                if (c[k] >= 0) {
+                    const AseVertex& col = mesh.cvertices[std::size_t(c[k])];
+                    r.color = glm::vec3(col.x, col.y, col.z);
+                }
+                r.normal = n;
+                vertices.push_back(r);
+            }
+            indices.push_back(it->second);
+        }
+    }
+}
+
+}  // namespace ase
