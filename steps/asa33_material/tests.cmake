@@ -9,5 +9,7 @@ add_snapshot(${STEP} multi_cameras ${CORPUS}/BG_DX/data/model/MultiCameras.ase)
 add_snapshot(${STEP} palmtree ${CORPUS}/WGA2OutdoorsEditor/Data/Source/Terrain/Objects/palmtree.ASE)
 # The vertex colours of MultiCameras, shown instead of the materials.
 add_snapshot(${STEP} multi_cameras_vertex_colors --vertex-colors ${CORPUS}/BG_DX/data/model/MultiCameras.ase)
+# The teapot in its material's colour, flat: asa34 (section 3.4) draws it again with --flat.
+add_snapshot(${STEP} teapot ${ASE_MODELS_DIR}/asa00_teapot.ASE)
 # What the lesson model's material holds, and how many faces each sub-material gets.
 add_printed(${STEP} print_materials --print-materials ${ASE_MODELS_DIR}/asa00_submaterial.ASE)

@@ -7,8 +7,10 @@ add_snapshot(${STEP} anim2 ${CORPUS}/assimp/test/models/ASE/anim2.ASE)
 add_snapshot(${STEP} motion_capture_frame680 --frame 680 ${CORPUS}/assimp/test/models/ASE/MotionCaptureROM.ase)
 add_snapshot(${STEP} hanged_man ${CORPUS}/tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase)
 add_snapshot(${STEP} turret_frame50 --frame 50 ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
-# The flat shading of the earlier steps is a key away: with --flat the teapot is asa11's picture.
-add_same_picture(${STEP} asa11_geo_single default --flat ${ASE_MODELS_DIR}/asa00_teapot.ASE)
+# The flat shading of the earlier steps is a key away: with --flat the teapot and the turret
+# are asa33's pictures.
+add_same_picture(${STEP} asa33_material teapot --flat ${ASE_MODELS_DIR}/asa00_teapot.ASE)
+add_same_picture(${STEP} asa33_material turret_frame50 --flat --frame 50 ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 # The file's normals against the smoothing groups' (goal: under 1 degree inside a group).
 add_printed(${STEP} compare_normals_turret --compare-normals ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
 add_printed(${STEP} compare_normals_hanged_man --compare-normals ${CORPUS}/tdm-hits1/models/darkmod/custom/hanged_man_v9e.ase)
