@@ -14,8 +14,8 @@ namespace {
 const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec2 aUV;
-layout(location = 2) in vec3 aColor;
-layout(location = 3) in vec3 aNormal;
+layout(location = 6) in vec3 aColor;   // 2 to 5: asa32's instance matrix
+layout(location = 7) in vec3 aNormal;
 uniform mat4 uWorld;
 uniform mat3 uNormalMatrix;
 uniform mat4 uViewProj;
@@ -30,6 +30,29 @@ void main() {
     vUV = (uUvTransform * vec3(aUV, 1.0)).xy;
     vColor = aColor;
     vNormal = uNormalMatrix * aNormal;
+    gl_Position = uViewProj * world;
+}
+)";
+
+// asa32: the same vertex shader with the world matrix per instance (attributes 2 to 5).
+const char* kInstancedVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec2 aUV;
+layout(location = 2) in mat4 aWorld;
+layout(location = 6) in vec3 aColor;
+layout(location = 7) in vec3 aNormal;
+uniform mat4 uViewProj;
+uniform mat3 uUvTransform;
+out vec3 vWorld;
+out vec2 vUV;
+out vec3 vColor;
+out vec3 vNormal;
+void main() {
+    vec4 world = aWorld * vec4(aPosition, 1.0);
+    vWorld = world.xyz;
+    vUV = (uUvTransform * vec3(aUV, 1.0)).xy;
+    vColor = aColor;
+    vNormal = transpose(inverse(mat3(aWorld))) * aNormal;  // asa34: the normal matrix, per instance
     gl_Position = uViewProj * world;
 }
 )";
@@ -123,6 +146,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         std::swap(vbo_, other.vbo_);
         std::swap(ibo_, other.ibo_);
         std::swap(indexCount_, other.indexCount_);
+        std::swap(gpuBytes_, other.gpuBytes_);
         std::swap(pendingVertices_, other.pendingVertices_);
         std::swap(pendingIndices_, other.pendingIndices_);
     }
@@ -136,6 +160,7 @@ void GpuMesh::Release() {
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
     vao_ = vbo_ = ibo_ = 0;
+    gpuBytes_ = 0;
     indexCount_ = 0;
     pendingVertices_.clear();
     pendingIndices_.clear();
@@ -164,11 +189,12 @@ void GpuMesh::Realize() const {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, position)));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, uv)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, color)));
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, normal)));
+    glEnableVertexAttribArray(6);  // asa33 on (2 to 5 are asa32's instance matrix)
+    glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, color)));
+    glEnableVertexAttribArray(7);  // asa34 on
+    glVertexAttribPointer(7, 3, GL_FLOAT, GL_FALSE, sizeof(RenderVertex), reinterpret_cast<void*>(offsetof(RenderVertex, normal)));
     glBindVertexArray(0);
+    gpuBytes_ = vertices.size() * sizeof(RenderVertex) + indices.size() * sizeof(std::uint32_t);
     pendingVertices_ = {};
     pendingIndices_ = {};
 }
@@ -185,9 +211,45 @@ void GpuMesh::Draw(std::size_t firstIndex, std::size_t count) const {
     glBindVertexArray(0);
 }
 
-Renderer::Program Renderer::Build(const char* fragmentSource) {
+void GpuMesh::DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count, std::size_t firstIndex,
+                            std::size_t indexCount) const {
+    if (indexCount == 0) indexCount = std::size_t(indexCount_);
+    if (firstIndex >= std::size_t(indexCount_) || count <= 0) return;
+    indexCount = std::min(indexCount, std::size_t(indexCount_) - firstIndex);
+    if (vao_ == 0) Realize();
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, worlds);
+    for (GLuint column = 0; column < 4; ++column) {  // a mat4 attribute is four vec4 columns
+        glEnableVertexAttribArray(2 + column);
+        glVertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
+                              reinterpret_cast<void*>(offset + column * sizeof(glm::vec4)));
+        glVertexAttribDivisor(2 + column, 1);
+    }
+    glDrawElementsInstanced(GL_TRIANGLES, GLsizei(indexCount), GL_UNSIGNED_INT,
+                            reinterpret_cast<void*>(firstIndex * sizeof(std::uint32_t)), count);
+    for (GLuint column = 0; column < 4; ++column) glDisableVertexAttribArray(2 + column);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindVertexArray(0);
+}
+
+InstanceBuffer::~InstanceBuffer() {
+    if (buffer_) glDeleteBuffers(1, &buffer_);
+}
+
+void InstanceBuffer::Upload(const std::vector<glm::mat4>& worlds) {
+    if (buffer_ == 0) glGenBuffers(1, &buffer_);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+    if (worlds.size() > capacity_) {  // grow once; later frames only overwrite
+        capacity_ = worlds.size();
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacity_ * sizeof(glm::mat4)), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(worlds.size() * sizeof(glm::mat4)), worlds.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+Renderer::Program Renderer::Build(const char* vertexSource, const char* fragmentSource) {
     Program p;
-    p.id = BuildProgram(kMeshVertex, fragmentSource);
+    p.id = BuildProgram(vertexSource, fragmentSource);
     auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
     p.world = at("uWorld");
     p.normalMatrix = at("uNormalMatrix");
@@ -210,15 +272,19 @@ Renderer::Program Renderer::Build(const char* fragmentSource) {
     p.lightCone = at("uLightCone");
     glUseProgram(p.id);
     glUniform1i(at("uTexture"), 0);  // texture unit 0
+    glUniform1f(p.opacity, 1.0f);
+    glUniformMatrix3fv(p.uvTransform, 1, GL_FALSE, glm::value_ptr(glm::mat3(1.0f)));
     glUseProgram(0);
     return p;
 }
 
-Renderer::Renderer() { flat_ = Build(kMeshFragment); }
+Renderer::Renderer() { flat_ = Build(kMeshVertex, kMeshFragment); }
 
 Renderer::~Renderer() {
     glDeleteProgram(flat_.id);
     if (lit_.id) glDeleteProgram(lit_.id);
+    if (instanced_.id) glDeleteProgram(instanced_.id);
+    if (litInstanced_.id) glDeleteProgram(litInstanced_.id);
 }
 
 void Renderer::BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe) {
@@ -236,7 +302,7 @@ void Renderer::Use(const Program& program) {
     glUseProgram(program.id);
     glUniformMatrix4fv(program.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj_));
     glUniform3fv(program.eye, 1, glm::value_ptr(eye_));
-    if (&program != &lit_) return;
+    if (&program != &lit_ && &program != &litInstanced_) return;
     constexpr int kMaxLights = 8;  // as in kLitFragment
     int count = int(std::min<std::size_t>(lights_.size(), kMaxLights));
     glUniform1i(program.lightCount, count);
@@ -284,8 +350,8 @@ void Renderer::Draw(const Program& program, const GpuMesh& mesh, const glm::mat4
     }
     bool blended = surface.opacity < 1.0f;
     if (blended) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glEnable(GL_BLEND);  // the frame's alpha stays 1 (screenshots are RGBA)
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
         glDepthMask(GL_FALSE);
     }
     if (surface.indexCount == 0) mesh.Draw();
@@ -304,6 +370,52 @@ void Renderer::DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::
     Draw(flat_, mesh, world, surface);
 }
 
+void Renderer::DrawMeshInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                                 const glm::vec3& color, const Texture* texture) {
+    Surface surface;
+    surface.diffuse = color;
+    surface.texture = texture;
+    DrawSurfaceInstanced(mesh, worlds, offset, count, surface);
+}
+
+void Renderer::DrawSurfaceInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset,
+                                    std::size_t count, const Surface& surface) {
+    if (instanced_.id == 0) instanced_ = Build(kInstancedVertex, kMeshFragment);  // built on the first call
+    DrawInstanced(instanced_, mesh, worlds, offset, count, surface);
+}
+
+void Renderer::DrawLitInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset,
+                                std::size_t count, const Surface& surface) {
+    if (flatShading) {
+        DrawSurfaceInstanced(mesh, worlds, offset, count, surface);
+        return;
+    }
+    if (litInstanced_.id == 0) litInstanced_ = Build(kInstancedVertex, kLitFragment);
+    DrawInstanced(litInstanced_, mesh, worlds, offset, count, surface);
+}
+
+void Renderer::DrawInstanced(const Program& program, const GpuMesh& mesh, const InstanceBuffer& worlds,
+                             std::size_t offset, std::size_t count, const Surface& surface) {
+    Use(program);
+    glUniform3fv(program.color, 1, glm::value_ptr(surface.diffuse));
+    glUniformMatrix3fv(program.uvTransform, 1, GL_FALSE, glm::value_ptr(surface.uvTransform));
+    glUniform1i(program.vertexColors, surface.hasVertexColors && showVertexColors ? 1 : 0);
+    glUniform1f(program.opacity, surface.opacity);
+    if (&program == &litInstanced_) {
+        glUniform3fv(program.ambient, 1, glm::value_ptr(surface.ambient));
+        glUniform3fv(program.specular, 1, glm::value_ptr(surface.specular));
+        glUniform1f(program.shininess, surface.shininess);
+    }
+    bool textured = surface.texture != nullptr && !surface.texture->Empty();
+    glUniform1i(program.textured, textured ? 1 : 0);
+    if (textured) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, surface.texture->Id());
+    }
+    mesh.DrawInstanced(worlds.Id(), offset, GLsizei(count), surface.firstIndex, surface.indexCount);
+    if (textured) glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void Renderer::DrawSurface(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
     Draw(flat_, mesh, world, surface);
 }
@@ -311,7 +423,7 @@ void Renderer::DrawSurface(const GpuMesh& mesh, const glm::mat4& world, const Su
 void Renderer::SetLights(const std::vector<Light>& lights, const glm::vec3& ambientLight) {
     lights_ = lights;
     ambientLight_ = ambientLight;
-    if (current_ == &lit_) current_ = nullptr;  // upload them on the next DrawLit
+    if (current_ == &lit_ || current_ == &litInstanced_) current_ = nullptr;  // upload them on the next lit draw
 }
 
 void Renderer::DrawLit(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
@@ -319,7 +431,7 @@ void Renderer::DrawLit(const GpuMesh& mesh, const glm::mat4& world, const Surfac
         Draw(flat_, mesh, world, surface);
         return;
     }
-    if (lit_.id == 0) lit_ = Build(kLitFragment);  // built when first needed: earlier steps never build it
+    if (lit_.id == 0) lit_ = Build(kMeshVertex, kLitFragment);  // built when first needed: earlier steps never build it
     Draw(lit_, mesh, world, surface);
 }
 

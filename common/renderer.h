@@ -64,6 +64,12 @@ public:
     void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
     void Draw() const;  // indexed triangles
     void Draw(std::size_t firstIndex, std::size_t count) const;  // asa33 on: a range of them
+    // asa32: `count` copies, each with its own world matrix: the mat4s at byte `offset` of
+    // `worlds` (a GL_ARRAY_BUFFER), read as vertex attributes 2 to 5, one an instance.
+    // asa33 on: of the range of indices from firstIndex (indexCount 0: all of them).
+    void DrawInstanced(GLuint worlds, std::size_t offset, GLsizei count, std::size_t firstIndex = 0,
+                       std::size_t indexCount = 0) const;
+    std::size_t GpuBytes() const { return gpuBytes_; }  // what its buffers hold (0 before the first draw)
 
 private:
     void Release();
@@ -71,7 +77,24 @@ private:
     mutable std::vector<RenderVertex> pendingVertices_;
     mutable std::vector<std::uint32_t> pendingIndices_;
     mutable GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+    mutable std::size_t gpuBytes_ = 0;
     GLsizei indexCount_ = 0;
+};
+
+// asa32: world matrices on the GPU for instanced draws: one buffer, refilled each frame.
+class InstanceBuffer {
+public:
+    InstanceBuffer() = default;
+    InstanceBuffer(const InstanceBuffer&) = delete;
+    InstanceBuffer& operator=(const InstanceBuffer&) = delete;
+    ~InstanceBuffer();
+    void Upload(const std::vector<glm::mat4>& worlds);  // needs a current GL context
+    GLuint Id() const { return buffer_; }
+    std::size_t GpuBytes() const { return capacity_ * sizeof(glm::mat4); }
+
+private:
+    GLuint buffer_ = 0;
+    std::size_t capacity_ = 0;  // matrices the buffer has room for
 };
 
 // The scene pass: the framework calls BeginScene, the step's Render draws meshes.
@@ -85,6 +108,14 @@ public:
     void BeginScene(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, bool wireframe);
     // Draws with a flat colour, or with a texture (which then replaces the colour).
     void DrawMesh(const GpuMesh& mesh, const glm::mat4& world, const glm::vec3& color, const Texture* texture = nullptr);
+    // asa32: `count` copies of the mesh in one draw, the world matrix of copy i at byte
+    // offset + 64 i of `worlds` (the same shading; a shader variant reads the matrix
+    // per instance instead of from a uniform, built on the first call).
+    void DrawMeshInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                           const glm::vec3& color, const Texture* texture = nullptr);
+    // asa33 on: the same for a Surface (its range, colour or texture, placement, vertex colours).
+    void DrawSurfaceInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                              const Surface& surface);
     // asa33 on: a range of the mesh with its own colour or texture, texture placement and
     // vertex colours (shown when showVertexColors is set), flat-shaded as DrawMesh.
     void DrawSurface(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
@@ -92,6 +123,8 @@ public:
     // (DrawSurface instead while flatShading is set).
     void SetLights(const std::vector<Light>& lights, const glm::vec3& ambientLight);
     void DrawLit(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
+    void DrawLitInstanced(const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset, std::size_t count,
+                          const Surface& surface);
     void EndScene();
 
     bool showVertexColors = false;  // asa33 on: vertex colours instead of the material's (a step option)
@@ -104,10 +137,12 @@ private:
               vertexColors = -1, opacity = -1, ambient = -1, specular = -1, shininess = -1, ambientLight = -1,
               lightCount = -1, lightKind = -1, lightColor = -1, lightPosition = -1, lightDirection = -1, lightCone = -1;
     };
-    static Program Build(const char* fragmentSource);
+    static Program Build(const char* vertexSource, const char* fragmentSource);
     void Use(const Program& program);
     void Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
-    Program flat_, lit_;
+    void DrawInstanced(const Program& program, const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset,
+                       std::size_t count, const Surface& surface);
+    Program flat_, lit_, instanced_, litInstanced_;  // the instanced ones: asa32's variants
     const Program* current_ = nullptr;
     glm::mat4 viewProj_{1.0f};
     glm::vec3 eye_{0.0f};

@@ -100,11 +100,13 @@ Animator::Animator(const AseFile& file) : worlds_(file.nodes.size(), glm::mat4(1
     for (const AseNode& node : file.nodes) rest_.push_back(RestOf(node));
 }
 
-void Animator::Evaluate(const AseFile& file, double tick) {
+void Animator::Evaluate(const AseFile& file, double tick) { EvaluateInto(file, tick, worlds_.data()); }
+
+void Animator::EvaluateInto(const AseFile& file, double tick, glm::mat4* worlds) const {
     for (size_t i = 0; i < file.nodes.size(); ++i) {
         const AseNode& node = file.nodes[i];
         glm::mat4 local = LocalAt(node, rest_[i], tick);
-        worlds_[i] = node.parent >= 0 ? worlds_[size_t(node.parent)] * local : local;  // the parent is done already
+        worlds[i] = node.parent >= 0 ? worlds[size_t(node.parent)] * local : local;  // the parent is done already
     }
 }
 

@@ -7,8 +7,10 @@
 // placed by its offset, tiling and angle; the parser (ase_submaterial.cpp) reads the
 // whole material and the mesh's vertex colours, which --vertex-colors shows.
 //
-//   asa33_material [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
-//                  [--frame N | --time SECONDS] [--vertex-colors] [--print-materials] [--print-...]
+//   asa33_material [MODEL] [--vertex-colors] [--print-materials] [--instances N] [--per-instance] [--phase-zero]
+//                  [--headless] [--screenshot FILE.png] [--size WxH] [--frame N | --time SECONDS] [--bench N]
+//                  [--check] [--print-world FRAME] [--print-...] [--write FILE]
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -17,6 +19,8 @@
 
 #include "animation.h"
 #include "ase_data.h"
+#include "binary_format.h"
+#include "instance.h"
 #include "material_draw.h"
 #include "common/app.h"
 #include "common/options.h"
@@ -111,22 +115,29 @@ class ModelViewer : public ase::Lesson {
 public:
     // --- Commands that only print -----------------------------------------------
     bool RunCommand(ase::Context& context, int& exitCode) override {
-        if (context.HasOption("--print-tm")) {
-            PrintMatrices(ase::LoadAseFile(context.ModelPath()));
+        if (context.HasOption("--write")) {
+            // asa31 (section 3.1): the model, read from either kind of file, written as the binary one.
+            ase::AseFile file = ase::LoadModelFile(context.ModelPath());
+            if (file.textSource.empty()) file.textSource = context.ModelPath();
+            std::string out = context.Option("--write");
+            std::uint64_t bytes = ase::binary::WriteBinaryFile(file, out);
+            std::printf("wrote %s (%llu bytes)\n", out.c_str(), static_cast<unsigned long long>(bytes));
+        } else if (context.HasOption("--print-tm")) {
+            PrintMatrices(ase::LoadModelFile(context.ModelPath()));
         } else if (context.HasOption("--print-scene")) {
-            PrintScene(ase::LoadAseFile(context.ModelPath()).scene, context.Options());
+            PrintScene(ase::LoadModelFile(context.ModelPath()).scene, context.Options());
         } else if (context.HasOption("--print-tracks")) {
-            PrintTracks(ase::LoadAseFile(context.ModelPath()));
+            PrintTracks(ase::LoadModelFile(context.ModelPath()));
         } else if (context.HasOption("--print-materials")) {
-            PrintMaterials(ase::LoadAseFile(context.ModelPath()));
+            PrintMaterials(ase::LoadModelFile(context.ModelPath()));
         } else if (context.HasOption("--check")) {
-            exitCode = ase::CheckAgainstFile(ase::LoadAseFile(context.ModelPath()), stdout);
+            exitCode = ase::CheckAgainstFile(ase::LoadModelFile(context.ModelPath()), stdout);
             return true;
         } else if (context.HasOption("--print-world")) {
             std::string text = context.Option("--print-world");
             std::optional<double> frame = ase::ToNumber(text);
             if (!frame) throw ase::UsageError("--print-world wants a frame number, not '" + text + "'");
-            ase::PrintWorlds(ase::LoadAseFile(context.ModelPath()), *frame, stdout);
+            ase::PrintWorlds(ase::LoadModelFile(context.ModelPath()), *frame, stdout);
         } else {
             return false;
         }
@@ -136,8 +147,21 @@ public:
 
     // --- Init: the creation function loads the model --------------------------
     void Init(ase::Context& context) override {
-        model_ = ase::CreateModel(context.ModelPath());
+        // asa32 (section 3.2): the original loaded once, shown as a crowd of instances (one by default).
+        ase::CrowdOptions crowd;
+        if (context.HasOption("--instances")) {
+            std::optional<double> count = ase::ToNumber(context.Option("--instances"));
+            if (!count || *count < 1 || *count > 100000 || *count != int(*count))
+                throw ase::UsageError("--instances wants a whole number from 1 to 100000, not '" + context.Option("--instances") + "'");
+            crowd.count = int(*count);
+        }
+        crowd.instanced = !context.HasOption("--per-instance");
+        crowd.phaseZero = context.HasOption("--phase-zero");
+        auto model = std::make_unique<ase::Crowd>(crowd);
+        model->Create(context.ModelPath());
+        crowd_ = model.get();
         vertexColors_ = context.HasOption("--vertex-colors");  // asa33
+        model_ = std::move(model);
         context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
         // asa23 (section 2.2): the driver's clock runs over the scene's frames.
         context.SetTimeline(model_->SceneTimeline());
@@ -151,10 +175,21 @@ public:
     }
 
     // --- Destroy ---------------------------------------------------------------
-    void Destroy() override { model_.reset(); }
+    void Destroy() override {
+        // asa32: what the crowd cost on the GPU: the original's buffers once, whatever the count.
+        if (crowd_ != nullptr && crowd_->Instances().size() > 1 && crowd_->MeshGpuBytes() > 0)
+            std::printf("GPU: %zu meshes in %zu buffers, %zu bytes, for any number of instances; %s\n",
+                        crowd_->Original().Meshes().size(), 2 * crowd_->Original().Meshes().size(), crowd_->MeshGpuBytes(),
+                        crowd_->InstanceGpuBytes() > 0
+                            ? ("1 instance buffer of " + std::to_string(crowd_->InstanceGpuBytes()) + " bytes (64 an instance a mesh)").c_str()
+                            : "no instance buffer (a draw a mesh an instance)");
+        crowd_ = nullptr;
+        model_.reset();
+    }
 
 private:
     std::unique_ptr<ase::IModel> model_;
+    ase::Crowd* crowd_ = nullptr;  // model_, as the crowd it is
     bool vertexColors_ = false;
 };
 
@@ -167,6 +202,10 @@ int main(int argc, char** argv) {
                                                               {"--print-tracks", "", "summarise each node's tracks and exit"},
                                                               {"--check", "", "prove the pose at the first frame against the file; exit 0 or 1"},
                                                               {"--print-world", "FRAME", "print each node's world matrix at FRAME and exit"},
+                                                              {"--write", "FILE.asb", "write the model as a binary file and exit"},
+                                                              {"--instances", "N", "show N instances of the model on a grid, each at its own phase"},
+                                                              {"--per-instance", "", "draw each instance with its own draws (not instanced)"},
+                                                              {"--phase-zero", "", "every instance at the same phase"},
                                                               {"--print-materials", "", "print every material and sub-material and the faces that use each; exit"},
                                                               {"--vertex-colors", "", "show the vertex colours instead of the materials"}}};
     return ase::RunViewer(argc, argv, step, lesson);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "animation.h"
+#include "binary_format.h"
 #include "common/error.h"
 #include "light.h"
 #include "normals.h"
@@ -60,8 +61,10 @@ void GrowBoxOverPoses(const AseFile& file, Animator& animator, glm::vec3& boxMin
 AseModel::AseModel() = default;
 AseModel::~AseModel() { Destroy(); }
 
-void AseModel::Create(const std::string& path) {
-    file_ = LoadAseFile(path);
+void AseModel::Create(const std::string& path) { CreateFrom(LoadAseFile(path), path); }
+
+void AseModel::CreateFrom(AseFile file, const std::string& path) {
+    file_ = std::move(file);
     animator_ = std::make_unique<Animator>(file_);
     PrintParts(file_);
     materials_.LoadTextures(file_, path);  // asa33: every sub-material's too
@@ -125,10 +128,17 @@ void AseModel::Render(Renderer& renderer) {
     }
 }
 
-std::unique_ptr<IModel> CreateModel(const std::string& path) {
+// asa31 (section 3.1): the creation function decides, as the original's LcAse_Create does:
+// the file's first bytes, not its name, choose the binary reader or the text parser.
+std::unique_ptr<AseModel> CreateAseModel(const std::string& path) {
     auto model = std::make_unique<AseModel>();
-    model->Create(path);
+    if (binary::IsBinaryModelFile(path))
+        model->CreateFrom(binary::LoadBinaryFile(path), path);
+    else
+        model->Create(path);
     return model;
 }
+
+std::unique_ptr<IModel> CreateModel(const std::string& path) { return CreateAseModel(path); }
 
 }  // namespace ase

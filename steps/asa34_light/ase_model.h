@@ -16,18 +16,29 @@
 namespace ase {
 
 class Animator;  // animation.h
+class AseModel;
+// asa31 (section 3.1), asa32: the creation function's choice of reader, for callers that need the AseModel itself.
+std::unique_ptr<AseModel> CreateAseModel(const std::string& path);
 
 class AseModel : public IModel {
 public:
     AseModel();
     ~AseModel() override;
     void Create(const std::string& path) override;
+    // asa31 (section 3.1): a model from a file already read (the text's or the binary's).
+    void CreateFrom(AseFile file, const std::string& path);
     void Destroy() override;
     void FrameMove(double seconds) override;
     void Render(Renderer& renderer) override;
     glm::vec3 BoundsMin() const override { return boundsMin_; }
     glm::vec3 BoundsMax() const override { return boundsMax_; }
     Timeline SceneTimeline() const override { return file_.scene.Times(); }  // asa23
+
+    // asa32 (section 3.2): what the instances of this model share, read-only.
+    const AseFile& File() const { return file_; }
+    const Animator& Poser() const { return *animator_; }
+    const std::vector<GpuMesh>& Meshes() const { return gpuMeshes_; }
+    const MaterialDraw& Materials() const { return materials_; }  // asa33: each mesh's ranges of faces
 
 private:
     AseFile file_;

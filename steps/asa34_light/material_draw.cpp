@@ -69,6 +69,8 @@ void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
             Texture& texture = textures_[i][k];
             if (material.bitmap.empty()) continue;
             BitmapSearch search = FindBitmap(path, material.bitmap);
+            // asa31 (section 3.1): a binary file's bitmaps are beside the text file it was written from.
+            if (search.found.empty() && !file.textSource.empty()) search = FindBitmap(file.textSource, material.bitmap);
             std::string why;
             if (search.found.empty()) {
                 why = "not found (looked for " + search.searched + ")";
@@ -99,8 +101,10 @@ void MaterialDraw::GroupFaces(const AseFile& file, const AseMesh& mesh, std::vec
     std::size_t count = top.submaterials.empty() ? 1 : top.submaterials.size();
     // The faces of each sub-material, in file order within it.
     std::vector<std::vector<std::size_t>> facesOf(count);
-    for (std::size_t i = 0; i < mesh.faces.size(); ++i)
-        facesOf[std::size_t(SubmaterialOf(top, mesh.faceMtlIds[i]))].push_back(i);
+    for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+        int id = i < mesh.faceMtlIds.size() ? mesh.faceMtlIds[i] : 0;  // a binary file (asa31) holds no ids
+        facesOf[std::size_t(SubmaterialOf(top, id))].push_back(i);
+    }
     std::vector<std::uint32_t> grouped;
     grouped.reserve(indices.size());
     for (std::size_t k = 0; k < count; ++k) {
