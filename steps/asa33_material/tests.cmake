@@ -11,5 +11,7 @@ add_snapshot(${STEP} palmtree ${CORPUS}/WGA2OutdoorsEditor/Data/Source/Terrain/O
 add_snapshot(${STEP} multi_cameras_vertex_colors --vertex-colors ${CORPUS}/BG_DX/data/model/MultiCameras.ase)
 # The teapot in its material's colour, flat: asa34 (section 3.4) draws it again with --flat.
 add_snapshot(${STEP} teapot ${ASE_MODELS_DIR}/asa00_teapot.ASE)
+# anim2 flat: the picture asa34 (section 3.4) lights with the file's own lights.
+add_snapshot(${STEP} anim2 ${CORPUS}/assimp/test/models/ASE/anim2.ASE)
 # What the lesson model's material holds, and how many faces each sub-material gets.
 add_printed(${STEP} print_materials --print-materials ${ASE_MODELS_DIR}/asa00_submaterial.ASE)
