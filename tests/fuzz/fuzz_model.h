@@ -73,14 +73,14 @@ inline void CheckFile(const ase::AseFile& file) {
         FUZZ_CHECK(mesh.materialRef == -1 || Inside(mesh.materialRef, file.materials.size()));
 #endif
 #if ASE_STEP_NUMBER >= 22
-    for (std::size_t g = 0; g < file.geometries.size(); ++g) {
+    for (std::size_t g = 0; g < file.geometries.size(); ++g) {  // each geometry has a node of its own
         int node = file.geometries[g].node;
-        FUZZ_CHECK(Inside(node, file.nodes.size()) && file.nodes[std::size_t(node)].geometry == int(g));
+        FUZZ_CHECK(Inside(node, file.nodes.size()) && file.nodes[std::size_t(node)].kind == "GEOMOBJECT");
+        FUZZ_CHECK(g == 0 || file.geometries[g - 1].node < node);
     }
     for (std::size_t i = 0; i < file.nodes.size(); ++i) {
         const ase::AseNode& node = file.nodes[i];
         FUZZ_CHECK(node.parent >= -1 && node.parent < int(i));  // every parent earlier than its child
-        FUZZ_CHECK(node.geometry == -1 || Inside(node.geometry, file.geometries.size()));
         FUZZ_CHECK(FiniteMatrix(node.tmWorld) && FiniteMatrix(node.tmLocal));
 #if ASE_STEP_NUMBER >= 24
         CheckTrack(node.track);
