@@ -24,7 +24,7 @@ For files with a hierarchy or *TM_ANIMATION (the robot arm) it also checks
     axes with angles in [0, pi] (0 only for the first sample of a track
     that starts after frame 0), no position or scale sample that repeats the
     previous one (the exporter leaves those out); it lists where tracks hold;
-  * the two oracles of ../shared/CONVENTIONS.md section 3 at the first frame:
+  * the two oracles of docs/testing.md (asa25 --check) at the first frame:
     the local matrix from the tracks equals inverse(parent NODE_TM) * NODE_TM,
     and the world matrix from the tracks puts the local-space vertices back on
     the file's *MESH_VERTEX; and that the file would catch the opposite sign
@@ -357,10 +357,10 @@ def check_texture_orientation(report, summary, bitmap_path):
     return bitmap.errors
 
 
-# --- animation: the two oracles of ../shared/CONVENTIONS.md section 3 -------
+# --- animation: the two oracles of docs/testing.md ------------------------------
 #
 # Matrices here are 4x4 in GLM's column-vector form (a list of 4 rows, m[r][c]):
-# *TM_ROWi fills column i. The exporter's rules, as CONVENTIONS.md states
+# *TM_ROWi fills column i. The exporter's rules, as docs/exporter.md states
 # them and as they were checked on the corpus:
 #   local(t) = T(pos(t)) * R(t) * S(t),  world(t) = parentWorld(t) * local(t)
 #   R_k = delta_k * R_(k-1), delta_k = angleAxis(-angle_k, axis_k), R_(-1) = identity

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/backends.sh ASA05_EXE ASA26_EXE IMAGE_COMPARE OUT_DIR
 # The two headless backends, OSMesa and EGL, draw the same pictures to the bit: the
-# pyramid of lesson 1.5 and the robot arm of lesson 3.6 at frame 50, each rendered on
+# pyramid of asa05 (section 1.4) and the robot arm of asa26 (section 2.5) at frame 50, each rendered on
 # both and compared with image_compare --exact (the figures of the snapshot rule are
 # printed too). Both backends must report Mesa's llvmpipe, the goldens' rasteriser.
 set -u

@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
                                                               {"--phase-zero", "", "every instance at the same phase"},
                                                               {"--print-materials", "", "print every material and sub-material and the faces that use each; exit"},
                                                               {"--vertex-colors", "", "show the vertex colours instead of the materials"},
-                                                              {"--flat", "", "flat shading, as before lesson 3.4 (key N in the window)"},
+                                                              {"--flat", "", "flat shading, as before asa34 (section 3.4) (key N in the window)"},
                                                               {"--compare-normals", "", "compare the file's normals with the smoothing groups'; exit 0 or 1"},
                                                               {"--print-lights", "", "print the file's lights and exit"}}};
     return ase::RunViewer(argc, argv, step, lesson);

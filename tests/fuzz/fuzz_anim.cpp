@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_anim.cpp - libFuzzer target of lessons 3.5 and 3.6 (asa25 on):
+// tests/fuzz/fuzz_anim.cpp - libFuzzer target of asa25 and asa26 (sections 2.4 and 2.5) (asa25 on):
 // LoadAseFile, then every node posed by Animator::Evaluate at a few ticks (the
 // scene's first, middle and last frame, before and after it, at and between the
 // samples of the tracks), and the --check oracle. Every world matrix must be finite.

@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_mesh.cpp - libFuzzer target of the mesh parser, from lesson 1.3
+// tests/fuzz/fuzz_mesh.cpp - libFuzzer target of the mesh parser, from asa03 (section 1.3)
 // on, built against each step's own copy: LoadAseMesh (asa03 to asa06, the first
 // *GEOMOBJECT) or LoadAseFile (asa11 on, every object, materials, nodes, tracks),
 // then the consistency checks of fuzz_model.h.

@@ -13,7 +13,7 @@ namespace fuzz {
 
 inline bool Inside(int index, std::size_t size) { return index >= 0 && std::size_t(index) < size; }
 
-// Lessons 1.3 to 3.5: the arrays of one mesh.
+// asa03 to asa25 (sections 1.3 to 2.4): the arrays of one mesh.
 inline void CheckMesh(const ase::AseMesh& mesh) {
     for (const ase::AseVertex& v : mesh.vertices) FUZZ_CHECK(Finite(v.x) && Finite(v.y) && Finite(v.z));
     for (const ase::AseFace& f : mesh.faces)  // every face index inside its vertex list
@@ -63,7 +63,7 @@ inline void CheckTrack(const ase::AseTrack& track) {
 #endif
 
 #if ASE_STEP_NUMBER >= 11
-// Lesson 2.1 on: the whole file.
+// asa11 (section 1.6) on: the whole file.
 inline void CheckFile(const ase::AseFile& file) {
     FUZZ_CHECK(!file.geometries.empty());  // "the file has no *GEOMOBJECT" otherwise
     for (const ase::AseMesh& mesh : file.geometries) CheckMesh(mesh);

@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_reader.cpp - libFuzzer target of lessons 1.1 and 1.2, built
+// tests/fuzz/fuzz_reader.cpp - libFuzzer target of asa01 and asa02 (sections 1.1 and 1.2), built
 // against every step's own copy: the line reader (every step) and, from asa02 on,
 // the key test and the value scanner, on every line of the input.
 #include <string>
