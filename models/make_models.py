@@ -978,7 +978,7 @@ def make_orientation_image(file_name):
 # ---------------------------------------------------------------------------
 #
 # What the exporter writes, and what a reader must therefore do (checked on
-# the corpus: see ../shared/CONVENTIONS.md section 2):
+# the corpus: see docs/exporter.md):
 #
 #   * local(t) = T(pos(t)) * R(t) * S(t) and world(t) = parentWorld(t) * local(t)
 #     (column vectors; in the row form used here: S, then R, then T, then the
