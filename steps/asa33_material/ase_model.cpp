@@ -69,7 +69,7 @@ size_t BuildTexturedArrays(const AseMesh& mesh, std::vector<RenderVertex>& verti
 void GrowBoxOverPoses(const AseFile& file, Animator& animator, glm::vec3& boxMin, glm::vec3& boxMax) {
     const AseScene& scene = file.scene;
     for (int i = 0; i <= 16; ++i) {
-        double frame = scene.firstFrame + (scene.lastFrame - scene.firstFrame) * i / 16.0;
+        double frame = scene.firstFrame + (double(scene.lastFrame) - scene.firstFrame) * i / 16.0;
         animator.Evaluate(file, scene.Times().TickAtFrame(frame));
         for (const AseMesh& mesh : file.geometries) {
             if (mesh.vertices.empty()) continue;

@@ -18,6 +18,7 @@ namespace ase {
 // Block helpers (ase_parser.cpp).
 bool NextInBlock(LineReader& reader, int depth, std::string& line);
 void SkipBlockIfOpened(LineReader& reader, const std::string& line);
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key);
 int ReadCount(LineReader& reader, const std::string& line, const char* what, std::uintmax_t fileSize);
 // asa33: where `key` starts in a line that holds several "*KEY values" (a face line), or npos.
 size_t FindKey(std::string_view line, std::string_view key);

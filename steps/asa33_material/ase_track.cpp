@@ -13,10 +13,10 @@ AseTrack AseParser::ReadTmAnimation(std::string& name) {
     std::string line;
     while (NextInBlock(reader_, depth, line)) {
         if (KeyIs(line, "*NODE_NAME")) name = ValueScanner(reader_, line).Quoted("node name");
-        else if (KeyIs(line, "*CONTROL_POS_TRACK")) ReadPositionTrack(track.position);
-        else if (KeyIs(line, "*CONTROL_ROT_TRACK")) ReadRotationTrack(track.rotation);
-        else if (KeyIs(line, "*CONTROL_SCALE_TRACK")) ReadScaleTrack(track.scale);
-        else if (line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
+        else if (OpensBlock(reader_, line, "*CONTROL_POS_TRACK")) ReadPositionTrack(track.position);
+        else if (OpensBlock(reader_, line, "*CONTROL_ROT_TRACK")) ReadRotationTrack(track.rotation);
+        else if (OpensBlock(reader_, line, "*CONTROL_SCALE_TRACK")) ReadScaleTrack(track.scale);
+        else if (!line.empty() && line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
             // Key-framed controllers (TCB, Bezier, linear) are not this lesson's:
             // the exporter writes sampled tracks unless told otherwise.
             Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (only sampled tracks are); \"" +

@@ -1,6 +1,6 @@
 // binary_reader.cpp - asa31 (section 3.1): the binary file read back into an AseFile.
 //
-// The file is read with one fread into memory; the header and the section table are
+// The file is mapped into memory (one mmap, no read loop); the header and the section table are
 // checked against the file's real size BEFORE anything is allocated from a count
 // (a count times its element size must fit in the bytes its section has), then the
 // checksum. binary_decode.cpp then checks every reference and float and copies the
@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <vector>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "binary_reader.h"
 
@@ -21,28 +25,41 @@ std::string Hex(std::uint64_t value) {
     return text;
 }
 
-std::vector<unsigned char> ReadAll(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (f == nullptr) throw InputError(path, 0, "cannot open the file");
-    std::vector<unsigned char> bytes;
-    if (std::fseek(f, 0, SEEK_END) == 0) {
-        long size = std::ftell(f);
-        if (size > 0) {
-            bytes.resize(std::size_t(size));  // the file's own size: the bytes are there
-            std::rewind(f);
-            if (std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size()) bytes.clear();
+// The file mapped into memory, read-only: the kernel pages it in as the reader
+// touches it, with no buffer to clear and no copy from a read (sections then go
+// straight from the mapping into the model's vectors).
+class MappedFile {
+public:
+    explicit MappedFile(const std::string& path) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
+        int fd = ::open(path.c_str(), O_RDONLY);
+        if (fd < 0) throw InputError(path, 0, "cannot open the file");
+        struct stat info {};
+        if (::fstat(fd, &info) == 0 && info.st_size > 0) {
+            void* map = ::mmap(nullptr, std::size_t(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+            if (map != MAP_FAILED) data_ = static_cast<const unsigned char*>(map), size_ = std::uint64_t(info.st_size);
         }
+        ::close(fd);
+        if (info.st_size > 0 && data_ == nullptr) throw InputError(path, 0, "cannot read the file");
     }
-    std::fclose(f);
-    return bytes;
-}
+    ~MappedFile() {
+        if (data_ != nullptr) ::munmap(const_cast<unsigned char*>(data_), std::size_t(size_));
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    const unsigned char* Data() const { return data_; }
+    std::uint64_t Size() const { return size_; }
+
+private:
+    const unsigned char* data_ = nullptr;
+    std::uint64_t size_ = 0;
+};
 
 }  // namespace
 
 void Reader::CheckHeader() {
-    const std::uint64_t size = bytes_.size();
+    const std::uint64_t size = size_;
     for (std::size_t i = 0; i < sizeof kMagic; ++i) {
         if (i >= size) Fail(size, "truncated in the magic: the file has " + std::to_string(size) + " bytes");
         if (bytes_[i] != static_cast<unsigned char>(kMagic[i]))
@@ -70,7 +87,7 @@ void Reader::CheckHeader() {
 // One entry of the table: its id and element size the version's, its offset aligned and
 // after the previous section, and count * size inside the file, tested without multiplying.
 void Reader::CheckTableEntry(std::uint32_t id, std::uint64_t& previousEnd) {
-    const std::uint64_t size = bytes_.size(), entry = kHeaderFixed + kTableEntry * id;
+    const std::uint64_t size = size_, entry = kHeaderFixed + kTableEntry * id;
     const std::string name = std::string("section ") + SectionName(id);
     if (U32(entry) != id)
         Fail(entry, "table entry " + std::to_string(id) + " is section " + std::to_string(U32(entry)) + ", expected " + SectionName(id));
@@ -102,7 +119,7 @@ void Reader::CheckTableEntry(std::uint32_t id, std::uint64_t& previousEnd) {
 }
 
 void Reader::CheckTable() {
-    const std::uint64_t size = bytes_.size(), declared = U64(24);
+    const std::uint64_t size = size_, declared = U64(24);
     std::uint64_t end = kHeaderSize;
     for (std::uint32_t id = 0; id < kSectionCount; ++id) CheckTableEntry(id, end);
     if (declared != size)
@@ -114,7 +131,7 @@ void Reader::CheckTable() {
 }
 
 void Reader::CheckChecksum() const {
-    std::uint64_t computed = Fnv1a(bytes_.data() + kHeaderSize, bytes_.size() - kHeaderSize);
+    std::uint64_t computed = Fnv1a(bytes_ + kHeaderSize, size_ - kHeaderSize);
     if (computed != U64(32))
         Fail(32, "checksum mismatch: the payload's FNV-1a is " + Hex(computed) + ", the header says " + Hex(U64(32)));
 }
@@ -129,7 +146,8 @@ bool IsBinaryModelFile(const std::string& path) {
 }
 
 AseFile LoadBinaryFile(const std::string& path) {
-    Reader reader(path, ReadAll(path));
+    MappedFile mapped(path);
+    Reader reader(path, mapped.Data(), mapped.Size());
     reader.CheckHeader();
     reader.CheckTable();
     reader.CheckChecksum();

@@ -20,9 +20,18 @@ const char* SectionName(std::uint32_t id) {
 }
 
 std::uint64_t Fnv1a(const unsigned char* bytes, std::size_t size, std::uint64_t hash) {
-    for (std::size_t i = 0; i < size; ++i) {
-        hash ^= bytes[i];
+    // FNV-1a taken a 32-bit little-endian word at a time (a quarter of the multiplies of
+    // the byte-wise FNV-1a); the bytes after the last whole word, one at a time.
+    std::size_t i = 0;
+    for (; i + 4 <= size; i += 4) {
+        std::uint32_t word;
+        std::memcpy(&word, bytes + i, 4);
+        hash ^= word;
         hash *= 0x100000001b3ull;  // the 64-bit FNV prime
+    }
+    for (; i < size; ++i) {
+        hash ^= bytes[i];
+        hash *= 0x100000001b3ull;
     }
     return hash;
 }

@@ -29,8 +29,9 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
     b.from = b.to = &*(after - 1);
     if (after == keys.end()) return b;
     b.to = &*after;
-    step = std::min(step, b.to->tick - b.from->tick);
-    double moveStart = b.to->tick - step;
+    // Ticks are any int the file wrote: their difference is taken in 64 bits.
+    step = int(std::min<long long>(step, (long long)b.to->tick - b.from->tick));
+    double moveStart = double(b.to->tick) - step;
     b.t = tick <= moveStart ? 0.0 : (tick - moveStart) / step;
     return b;
 }
@@ -39,7 +40,8 @@ Bracket<Key> KeysAround(const std::vector<Key>& keys, int step, double tick) {
 template <class Key>
 int SamplingStep(const std::vector<Key>& keys) {
     int step = 1 << 30;
-    for (size_t i = 1; i < keys.size(); ++i) step = std::min(step, std::max(keys[i].tick - keys[i - 1].tick, 1));
+    for (size_t i = 1; i < keys.size(); ++i)
+        step = int(std::min<long long>(step, std::max<long long>((long long)keys[i].tick - keys[i - 1].tick, 1)));
     return step;
 }
 
@@ -63,11 +65,14 @@ LocalParts RestOf(const AseNode& node) {
     const glm::mat4& local = node.tmLocal;
     LocalParts parts;
     parts.position = glm::vec3(local[3]);
-    glm::mat3 m(local);
-    float mirror = glm::determinant(m) < 0 ? -1.0f : 1.0f;
-    parts.scale = mirror * glm::vec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
-    glm::mat3 rotation(m[0] / parts.scale.x, m[1] / parts.scale.y, m[2] / parts.scale.z);
-    parts.rotation = glm::normalize(glm::quat_cast(rotation));
+    // In double: the length of an axis like (1, 3e30, 0) overflows a float on the way
+    // (its square), and the rotation would come out NaN.
+    glm::dmat3 m{glm::mat3(local)};
+    double mirror = glm::determinant(m) < 0 ? -1.0 : 1.0;
+    glm::dvec3 scale = mirror * glm::dvec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
+    parts.scale = glm::vec3(scale);
+    glm::dmat3 rotation(m[0] / scale.x, m[1] / scale.y, m[2] / scale.z);
+    parts.rotation = glm::quat(glm::normalize(glm::quat_cast(rotation)));
     parts.positionStep = SamplingStep(node.track.position);
     parts.rotationStep = SamplingStep(node.track.rotation);
     parts.scaleStep = SamplingStep(node.track.scale);

@@ -29,14 +29,14 @@ bool AseParser::ReadNodeLine(AseFile& file, int node, int& nodeTms, const std::s
         file.nodes[size_t(node)].name = ValueScanner(reader_, line).Quoted("node name");
     } else if (KeyIs(line, "*NODE_PARENT")) {
         file.nodes[size_t(node)].parentName = ValueScanner(reader_, line).Quoted("parent name");
-    } else if (KeyIs(line, "*NODE_TM") && nodeTms++ == 0) {
+    } else if (OpensBlock(reader_, line, "*NODE_TM") && nodeTms++ == 0) {
         file.nodes[size_t(node)].tmWorld = ReadNodeTm(nullptr);
-    } else if (KeyIs(line, "*NODE_TM")) {
+    } else if (OpensBlock(reader_, line, "*NODE_TM")) {
         int target = NewNode(file, "TARGET");
         std::string name = file.nodes[size_t(node)].name + ".Target";
         file.nodes[size_t(target)].tmWorld = ReadNodeTm(&name);
         file.nodes[size_t(target)].name = name;
-    } else if (KeyIs(line, "*TM_ANIMATION")) {
+    } else if (OpensBlock(reader_, line, "*TM_ANIMATION")) {
         // asa24 (section 2.3): the block names its node: the object's, or (the second
         // block of a camera or light) its target's, the node made last.
         std::string name;

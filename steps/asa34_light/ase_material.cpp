@@ -12,7 +12,7 @@ void AseParser::ReadMaterialList(std::vector<AseMaterial>& materials) {
         if (KeyIs(line, "*MATERIAL_COUNT")) {
             count = ReadCount(reader_, line, "material count", fileSize_);
             materials.assign(size_t(count), AseMaterial());
-        } else if (KeyIs(line, "*MATERIAL")) {
+        } else if (OpensBlock(reader_, line, "*MATERIAL")) {
             int index = ValueScanner(reader_, line).Int("material number");
             if (index < 0 || index >= count)
                 reader_.Fail("*MATERIAL " + std::to_string(index) + " is outside *MATERIAL_COUNT " + std::to_string(count));
@@ -31,7 +31,7 @@ void AseParser::ReadMaterial(AseMaterial& material, int nesting) {
         if (KeyIs(line, "*MATERIAL_DIFFUSE")) {
             ValueScanner values(reader_, line);
             for (float& c : material.diffuse) c = values.Float("colour");
-        } else if (KeyIs(line, "*MAP_DIFFUSE")) {
+        } else if (OpensBlock(reader_, line, "*MAP_DIFFUSE")) {
             ReadDiffuseMap(material);
         } else if (ReadMaterialValue(material, line, nesting)) {  // asa33: ase_submaterial.cpp
         } else {

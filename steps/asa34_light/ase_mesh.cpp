@@ -22,7 +22,9 @@ int AseParser::ReadGeomObject(AseFile& file, AseMesh& mesh) {
             ValueScanner values(reader_, line);
             for (float& c : mesh.wireColor) c = values.Float("colour");
             mesh.hasWireColor = true;
-        } else if (KeyIs(line, "*MESH")) {
+        } else if (OpensBlock(reader_, line, "*MESH")) {
+            // A second *MESH would mix its counts with the first one's lists.
+            if (haveMesh) reader_.Fail("*GEOMOBJECT \"" + mesh.nodeName + "\" has a second *MESH");
             ReadMesh(mesh);
             haveMesh = true;
         } else {
@@ -38,27 +40,33 @@ void AseParser::ReadMesh(AseMesh& mesh) {
     int numVertex = -1, numFaces = -1, numTVertex = -1, numTVFaces = -1, numCVertex = -1, numCVFaces = -1;
     std::string line;
     while (NextInBlock(reader_, depth, line)) {
+        // A count given twice could leave a list read with the first one (faces
+        // using vertices that the second one dropped): one count each.
         if (KeyIs(line, "*MESH_NUMVERTEX")) {
+            if (numVertex >= 0) reader_.Fail("*MESH_NUMVERTEX is given a second time in this *MESH");
             numVertex = ReadCount(reader_, line, "vertex count", fileSize_);
         } else if (KeyIs(line, "*MESH_NUMFACES")) {
+            if (numFaces >= 0) reader_.Fail("*MESH_NUMFACES is given a second time in this *MESH");
             numFaces = ReadCount(reader_, line, "face count", fileSize_);
-        } else if (KeyIs(line, "*MESH_VERTEX_LIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_VERTEX_LIST")) {
             if (numVertex < 0) reader_.Fail("*MESH_VERTEX_LIST comes before *MESH_NUMVERTEX");
             ReadVertexList(mesh, numVertex);
-        } else if (KeyIs(line, "*MESH_FACE_LIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_FACE_LIST")) {
             if (numFaces < 0) reader_.Fail("*MESH_FACE_LIST comes before *MESH_NUMFACES");
             ReadFaceList(mesh, numFaces, numVertex);
         } else if (KeyIs(line, "*MESH_NUMTVERTEX")) {
+            if (numTVertex >= 0) reader_.Fail("*MESH_NUMTVERTEX is given a second time in this *MESH");
             numTVertex = ReadCount(reader_, line, "texture vertex count", fileSize_);
-        } else if (KeyIs(line, "*MESH_TVERTLIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_TVERTLIST")) {
             if (numTVertex < 0) reader_.Fail("*MESH_TVERTLIST comes before *MESH_NUMTVERTEX");
             ReadTexVertexList(mesh, numTVertex);
         } else if (KeyIs(line, "*MESH_NUMTVFACES")) {
+            if (numTVFaces >= 0) reader_.Fail("*MESH_NUMTVFACES is given a second time in this *MESH");
             numTVFaces = ReadCount(reader_, line, "texture face count", fileSize_);
             if (numTVFaces != std::max(numFaces, 0))
                 reader_.Fail("*MESH_NUMTVFACES " + std::to_string(numTVFaces) + " differs from *MESH_NUMFACES " +
                              std::to_string(std::max(numFaces, 0)));
-        } else if (KeyIs(line, "*MESH_TFACELIST")) {
+        } else if (OpensBlock(reader_, line, "*MESH_TFACELIST")) {
             if (numTVFaces < 0) reader_.Fail("*MESH_TFACELIST comes before *MESH_NUMTVFACES");
             ReadTexFaceList(mesh, numTVFaces, int(mesh.tvertices.size()));
         } else if (ReadMeshColors(mesh, line, numFaces, numCVertex, numCVFaces)) {  // asa33: ase_submaterial.cpp

@@ -40,7 +40,7 @@ void PrintParts(const AseFile& file) {
 void GrowBoxOverPoses(const AseFile& file, Animator& animator, glm::vec3& boxMin, glm::vec3& boxMax) {
     const AseScene& scene = file.scene;
     for (int i = 0; i <= 16; ++i) {
-        double frame = scene.firstFrame + (scene.lastFrame - scene.firstFrame) * i / 16.0;
+        double frame = scene.firstFrame + (double(scene.lastFrame) - scene.firstFrame) * i / 16.0;
         animator.Evaluate(file, scene.Times().TickAtFrame(frame));
         for (const AseMesh& mesh : file.geometries) {
             if (mesh.vertices.empty()) continue;

@@ -24,6 +24,15 @@ void SkipBlockIfOpened(LineReader& reader, const std::string& line) {
     }
 }
 
+// A key that names a block must open it ('{' at the end of its line): its reader
+// would otherwise take the closing "}" of the enclosing block, and the lines after
+// it, for its own.
+bool OpensBlock(LineReader& reader, const std::string& line, const char* key) {
+    if (!KeyIs(line, key)) return false;
+    if (line.back() != '{') reader.Fail(std::string(key) + " does not open a block (no '{' at the end of its line)");
+    return true;
+}
+
 // A count read from the file sizes an array: refuse one the file cannot hold
 // (every entry needs a line of at least a few bytes), so a broken count cannot
 // make us allocate gigabytes.
@@ -44,11 +53,12 @@ AseParser::AseParser(const std::string& path) : reader_(path) {
 
 AseFile AseParser::Parse() {
     // asa11 (section 1.6): the file does not say how many *GEOMOBJECTs it holds.
-    // Count them in a first pass over the top-level blocks...
+    // Count them in a first pass over the top-level blocks (a line that opens
+    // one: a "*GEOMOBJECT" line inside another block is not one)...
     int count = 0;
     std::string line;
     while (reader_.ReadLine(line))
-        if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT")) ++count;
+        if (reader_.Depth() == 1 && KeyIs(line, "*GEOMOBJECT") && line.back() == '{') ++count;
     if (count == 0) reader_.Fail("the file has no *GEOMOBJECT");
 
     // ...then rewind, allocate them all, and parse each in a second pass.

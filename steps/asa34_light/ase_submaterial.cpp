@@ -44,7 +44,7 @@ bool AseParser::ReadMaterialValue(AseMaterial& material, const std::string& line
         material.numSubMtlsLine = reader_.Line();
         material.submaterials.assign(size_t(material.numSubMtls), AseMaterial());
         material.submaterialLines.assign(size_t(material.numSubMtls), 0);
-    } else if (KeyIs(line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
+    } else if (OpensBlock(reader_, line, "*SUBMATERIAL") && nesting < 4) {  // real files nest one level
         int index = ValueScanner(reader_, line).Int("sub-material number");
         if (material.numSubMtlsLine == 0) reader_.Fail("*SUBMATERIAL " + std::to_string(index) + " comes before *NUMSUBMTLS");
         if (index < 0 || index >= material.numSubMtls)

@@ -1,7 +1,7 @@
 // binary_decode.cpp - asa31 (section 3.1): the checked sections into an AseFile. Every
 // reference is checked against what it points into (strings, ranges, parents, face
 // corners, materials), every float for NaN and infinity, as the text reader refuses
-// them; the big arrays are copied with one memcpy each.
+// them; the big arrays are copied with one copy each.
 #include <cmath>
 #include <functional>
 
@@ -13,7 +13,12 @@ std::string Reader::String(StringRef ref, std::uint64_t fieldOffset) const {
     if (std::uint64_t(ref.offset) + ref.length > table_[kStrings].count)
         Fail(fieldOffset, "string at " + std::to_string(ref.offset) + " of " + std::to_string(ref.length) +
                               " bytes is outside section STRINGS (" + std::to_string(table_[kStrings].count) + " bytes)");
-    return std::string(reinterpret_cast<const char*>(&bytes_[table_[kStrings].offset + ref.offset]), ref.length);
+    std::string text(reinterpret_cast<const char*>(&bytes_[table_[kStrings].offset + ref.offset]), ref.length);
+    // A name from text is one line: no line break or NUL (and so every message stays one line).
+    std::size_t bad = text.find_first_of(std::string("\n\r\0", 3));
+    if (bad != std::string::npos)
+        Fail(table_[kStrings].offset + ref.offset + bad, "a string holds a line break or NUL byte, which no text file can");
+    return text;
 }
 
 void Reader::CheckRange(Range range, Section into, std::uint64_t fieldOffset, const std::string& what) const {

@@ -18,7 +18,7 @@
 //       16     4  header size, uint32: 40 + 24 * section count (= 352)
 //       20     4  section count, uint32: 13
 //       24     8  file size, uint64: every byte of the file
-//       32     8  checksum, uint64: FNV-1a (64 bits) of every byte after the header
+//       32     8  checksum, uint64: FNV-1a (64 bits, over 32-bit words) of every byte after the header
 //       40   24n  section table: n entries of
 //                   +0 uint32 section id (0 .. 12, in this order)
 //                   +4 uint32 element size in bytes (fixed per section, below)
@@ -129,7 +129,8 @@ static_assert(sizeof(AseVertex) == 12 && sizeof(AseFace) == 12 && sizeof(AseTexV
 // The element size of each section, in Section order.
 constexpr std::uint32_t kElementSize[kSectionCount] = {1, 24, 24, 184, 72, 12, 12, 8, 12, 12, 16, 20, 32};
 
-// FNV-1a, 64 bits: the checksum of the payload (a few lines; no library).
+// FNV-1a, 64 bits, taken a little-endian 32-bit word at a time (then the last bytes one
+// at a time): the checksum of the payload (a few lines; no library).
 std::uint64_t Fnv1a(const unsigned char* bytes, std::size_t size, std::uint64_t hash = 0xcbf29ce484222325ull);
 
 // binary_writer.cpp: writes `file` to `path`; returns the number of bytes.

@@ -16,7 +16,8 @@ namespace ase::binary {
 // The file's bytes and, once checked, where each section is.
 class Reader {
 public:
-    Reader(std::string path, std::vector<unsigned char> bytes) : path_(std::move(path)), bytes_(std::move(bytes)) {}
+    // `bytes`: the whole file (mapped into memory by LoadBinaryFile), `size` bytes of it.
+    Reader(std::string path, const unsigned char* bytes, std::uint64_t size) : path_(std::move(path)), bytes_(bytes), size_(size) {}
 
     // "PATH: error: WHAT (offset N)": line -1 tells FormatError that a binary file has no lines.
     [[noreturn]] void Fail(std::uint64_t offset, const std::string& what) const {
@@ -48,10 +49,12 @@ private:
     std::uint64_t OffsetOf(Section id, std::uint64_t i, std::size_t field = 0) const {
         return table_[id].offset + i * kElementSize[id] + field;
     }
+    // One copy into the vector: the section's bytes are the elements (4-byte fields at an
+    // offset that is a multiple of 16 from the mapping's start, so they are aligned).
     template <class T>
-    void CopyRange(Section id, Range range, std::vector<T>& out) const {  // one memcpy
-        out.resize(range.count);
-        if (range.count > 0) std::memcpy(out.data(), &bytes_[OffsetOf(id, range.first)], std::size_t(range.count) * sizeof(T));
+    void CopyRange(Section id, Range range, std::vector<T>& out) const {
+        const T* first = reinterpret_cast<const T*>(bytes_ + OffsetOf(id, range.first));
+        out.assign(first, first + range.count);
     }
 
     void CheckTableEntry(std::uint32_t id, std::uint64_t& previousEnd);
@@ -67,7 +70,8 @@ private:
                       const std::string& what) const;
 
     std::string path_;
-    std::vector<unsigned char> bytes_;
+    const unsigned char* bytes_;
+    std::uint64_t size_;
     TableEntry table_[kSectionCount];
 };
 

@@ -226,10 +226,11 @@ public:
 
     // --- Destroy ---------------------------------------------------------------
     void Destroy() override {
-        // asa32: what the crowd cost on the GPU: the original's buffers once, whatever the count.
+        // asa32: what the crowd cost on the GPU: the original's buffers (vertices, triangles, wireframe
+        // edges: three a mesh) once, whatever the count.
         if (crowd_ != nullptr && crowd_->Instances().size() > 1 && crowd_->MeshGpuBytes() > 0)
             std::printf("GPU: %zu meshes in %zu buffers, %zu bytes, for any number of instances; %s\n",
-                        crowd_->Original().Meshes().size(), 2 * crowd_->Original().Meshes().size(), crowd_->MeshGpuBytes(),
+                        crowd_->Original().Meshes().size(), 3 * crowd_->Original().Meshes().size(), crowd_->MeshGpuBytes(),
                         crowd_->InstanceGpuBytes() > 0
                             ? ("1 instance buffer of " + std::to_string(crowd_->InstanceGpuBytes()) + " bytes (64 an instance a mesh)").c_str()
                             : "no instance buffer (a draw a mesh an instance)");
