@@ -50,6 +50,7 @@ Grid::~Grid() {
 void Grid::Build(const glm::vec3& boxMin, const glm::vec3& boxMax) {
     float reach = std::max({std::abs(boxMin.x), std::abs(boxMax.x), std::abs(boxMin.z), std::abs(boxMax.z),
                             glm::length(boxMax - boxMin) * 0.5f, 1e-3f});
+    if (!(reach < 1e30f)) reach = 1;  // a box beyond float (or NaN): keep the cell count a small int
     spacing_ = std::pow(10.0f, std::floor(std::log10(reach)));
     if (reach / spacing_ < 3) spacing_ /= 10;  // keep at least a few cells on each side
     int cells = int(std::ceil(reach * 1.2f / spacing_));

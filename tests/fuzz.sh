@@ -5,12 +5,13 @@
 #   tests/fuzz.sh --replay [STEP] [SECONDS]   CI: every seed and saved finding once, then
 #                                             SECONDS (default 1) of fuzzing a target
 #
+# Kinds: reader (every step), mesh (asa03 on), anim (asa25 on), binary (asa31 on).
 # STEP: a step's name or its start (asa26, asa2), "all" or nothing for every step.
 # The seeds are made at run time in build-fuzz/fuzz/seeds/ (never committed: some
 # are other people's files): models/*.ASE, tests/malformed/*.ASE and the files under
 # 200 KB of the shared corpus (ASE_CORPUS_DIR, default ../shared/corpus). What fuzzing
-# finds to keep lands in build-fuzz/fuzz/corpus/KIND/ (one a kind: reader, mesh,
-# anim; kept between runs, so earlier steps replay what the newest step's run built);
+# finds to keep lands in build-fuzz/fuzz/corpus/KIND/ (one a kind; kept between runs,
+# so earlier steps replay what the newest step's run built);
 # a crash lands in build-fuzz/fuzz/findings/TARGET/, its log in build-fuzz/fuzz/logs/.
 # The project's own minimised findings live in tests/fuzz/regressions/ and are
 # replayed by every target. Exit status: 0 when no target crashed, 1 otherwise.
@@ -39,6 +40,7 @@ for dir in $(ls -d steps/"$step"*/ 2> /dev/null | sort); do
   targets+=("fuzz_reader_$name")
   [ $number -ge 3 ] && targets+=("fuzz_mesh_$name")
   [ $number -ge 25 ] && targets+=("fuzz_anim_$name")
+  [ $number -ge 31 ] && targets+=("fuzz_binary_$name")
 done
 [ ${#targets[@]} -gt 0 ] || { echo "fuzz.sh: no step matches '$step'" >&2; exit 2; }
 start=$SECONDS
@@ -50,6 +52,14 @@ echo "fuzz.sh: built ${#targets[@]} targets in $((SECONDS - start)) s"
 rm -rf "$work/seeds"
 mkdir -p "$work/seeds" "$work/logs" "$work/findings"
 for f in models/*.ASE tests/malformed/*.ASE; do cp "$f" "$work/seeds/${f//\//_}"; done
+# Binary files (section 3.1): the malformed corpus's valid one and its broken copies, and
+# the models written by asa31 when the default build has it (tests/run.sh builds it).
+python3 tests/malformed/make_binary_cases.py "$work/seeds/binary" > /dev/null
+for f in "$work"/seeds/binary/*.asb; do mv "$f" "$work/seeds/binary_$(basename "$f")"; done
+rmdir "$work/seeds/binary"
+if [ -x build/bin/asa31_binary ]; then
+  for f in models/*.ASE; do build/bin/asa31_binary "$f" --write "$work/seeds/$(basename "$f" .ASE).asb" > /dev/null 2>&1; done
+fi
 if [ -d "$corpus_dir" ]; then
   (cd "$corpus_dir" && find . -type f -iname '*.ase' -size -200k) | while read -r f; do
     f=${f#./}; cp "$corpus_dir/$f" "$work/seeds/corpus_${f//\//_}"

@@ -19,7 +19,7 @@ bool AseParser::ReadLightLine(AseFile& file, int node, const std::string& line) 
         else reader_.Fail("*LIGHT_TYPE '" + light.typeName + "' is not Omni, Target, Free or Directional");
     } else if (KeyIs(line, "*LIGHT_USELIGHT")) {
         light.on = ValueScanner(reader_, line).Int("on or off") != 0;
-    } else if (KeyIs(line, "*LIGHT_SETTINGS")) {
+    } else if (OpensBlock(reader_, line, "*LIGHT_SETTINGS")) {
         ReadLightSettings(light);
     } else {
         return false;

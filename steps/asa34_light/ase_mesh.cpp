@@ -70,7 +70,7 @@ void AseParser::ReadMesh(AseMesh& mesh) {
             if (numTVFaces < 0) reader_.Fail("*MESH_TFACELIST comes before *MESH_NUMTVFACES");
             ReadTexFaceList(mesh, numTVFaces, int(mesh.tvertices.size()));
         } else if (ReadMeshColors(mesh, line, numFaces, numCVertex, numCVFaces)) {  // asa33: ase_submaterial.cpp
-        } else if (KeyIs(line, "*MESH_NORMALS")) {  // asa34: ase_normals.cpp
+        } else if (OpensBlock(reader_, line, "*MESH_NORMALS")) {  // asa34: ase_normals.cpp
             ReadNormals(mesh, std::max(numFaces, 0), std::max(numVertex, 0));
         } else {
             SkipBlockIfOpened(reader_, line);

@@ -97,7 +97,7 @@ int AseParser::FaceMtlId(const std::string& line, int face) {
 bool AseParser::ReadMeshColors(AseMesh& mesh, const std::string& line, int numFaces, int& numCVertex, int& numCVFaces) {
     if (KeyIs(line, "*MESH_NUMCVERTEX")) {
         numCVertex = ReadCount(reader_, line, "colour vertex count", fileSize_);
-    } else if (KeyIs(line, "*MESH_CVERTLIST")) {
+    } else if (OpensBlock(reader_, line, "*MESH_CVERTLIST")) {
         if (numCVertex < 0) reader_.Fail("*MESH_CVERTLIST comes before *MESH_NUMCVERTEX");
         ReadColorVertexList(mesh, numCVertex);
     } else if (KeyIs(line, "*MESH_NUMCVFACES")) {
@@ -105,7 +105,7 @@ bool AseParser::ReadMeshColors(AseMesh& mesh, const std::string& line, int numFa
         if (numCVFaces != std::max(numFaces, 0))
             reader_.Fail("*MESH_NUMCVFACES " + std::to_string(numCVFaces) + " differs from *MESH_NUMFACES " +
                          std::to_string(std::max(numFaces, 0)));
-    } else if (KeyIs(line, "*MESH_CFACELIST")) {
+    } else if (OpensBlock(reader_, line, "*MESH_CFACELIST")) {
         if (numCVFaces < 0) reader_.Fail("*MESH_CFACELIST comes before *MESH_NUMCVFACES");
         ReadColorFaceList(mesh, numCVFaces, int(mesh.cvertices.size()));
     } else {

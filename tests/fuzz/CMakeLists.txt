@@ -4,6 +4,7 @@
 #   fuzz_reader_STEP  every step   the line reader; from asa02 the value scanner
 #   fuzz_mesh_STEP    asa03 on     LoadAseMesh (asa03-asa06) or LoadAseFile (asa11 on)
 #   fuzz_anim_STEP    asa25 on     LoadAseFile, then Animator::Evaluate at several ticks
+#   fuzz_binary_STEP  asa31 on     LoadBinaryFile; a text input: written as binary, read back
 # tests/fuzz.sh runs them; docs/fuzzing.md says how and what they found.
 set(ASE_FUZZ_TARGETS "" CACHE INTERNAL "")
 function(add_fuzz_target kind step number)
@@ -24,6 +25,9 @@ foreach(step IN LISTS ASE_STEPS)
   endif()
   if(number GREATER_EQUAL 25)
     add_fuzz_target(anim ${step} ${number})
+  endif()
+  if(number GREATER_EQUAL 31)
+    add_fuzz_target(binary ${step} ${number})
   endif()
 endforeach()
 # `cmake --build build-fuzz --target fuzz` builds them all.

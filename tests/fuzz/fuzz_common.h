@@ -28,17 +28,18 @@ namespace fuzz {
         }                                                                      \
     } while (0)
 
-// The input as a file: one memory file a process (memfd), rewritten for every
-// input and read back through /proc/self/fd/N, so no disk is touched and two
-// fuzzing processes never share a file.
+// A memory file of this process (memfd), named by its /proc/self/fd/N path: no disk is
+// touched and two fuzzing processes never share a file.
+inline std::string MemoryFile(const char* name) {
+    int fd = ::memfd_create(name, 0);
+    FUZZ_CHECK(fd >= 0);
+    return "/proc/self/fd/" + std::to_string(fd);
+}
+
+// The input as a file (the loaders take a path): one memory file, rewritten for every input.
 inline const std::string& WriteInput(const std::uint8_t* data, std::size_t size) {
-    static int fd = -1;
-    static std::string path;
-    if (fd < 0) {
-        fd = ::memfd_create("ase-fuzz-input", 0);
-        FUZZ_CHECK(fd >= 0);
-        path = "/proc/self/fd/" + std::to_string(fd);
-    }
+    static const std::string path = MemoryFile("ase-fuzz-input");
+    static const int fd = std::stoi(path.substr(path.rfind('/') + 1));
     FUZZ_CHECK(::ftruncate(fd, 0) == 0);
     std::size_t done = 0;
     while (done < size) {
@@ -51,11 +52,15 @@ inline const std::string& WriteInput(const std::uint8_t* data, std::size_t size)
 
 // Bad input must be reported as one line "PATH:LINE: error: WHAT": the error
 // names this file, a line that exists (0 = the file as a whole), and a WHAT of
-// one line.
-inline void CheckError(const ase::InputError& e, const std::string& path, std::size_t size) {
+// one line. A binary file (asa31 on) has no lines: line -1 and "(offset N)" in WHAT.
+inline void CheckError(const ase::InputError& e, const std::string& path, std::size_t size, bool binary = false) {
     FUZZ_CHECK(e.path() == path);
-    FUZZ_CHECK(e.line() >= 0);
-    FUZZ_CHECK(std::size_t(e.line()) <= size + 1);  // a file of N bytes has at most N + 1 lines
+    if (binary) {
+        FUZZ_CHECK(e.line() == -1 && std::strstr(e.what(), " (offset ") != nullptr);
+    } else {
+        FUZZ_CHECK(e.line() >= 0);
+        FUZZ_CHECK(std::size_t(e.line()) <= size + 1);  // a file of N bytes has at most N + 1 lines
+    }
     FUZZ_CHECK(std::strlen(e.what()) > 0);
     FUZZ_CHECK(std::strchr(e.what(), '\n') == nullptr);
 }

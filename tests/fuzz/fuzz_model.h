@@ -13,7 +13,7 @@ namespace fuzz {
 
 inline bool Inside(int index, std::size_t size) { return index >= 0 && std::size_t(index) < size; }
 
-// asa03 to asa25 (sections 1.3 to 2.4): the arrays of one mesh.
+// asa03 on: the arrays of one mesh, lesson by lesson.
 inline void CheckMesh(const ase::AseMesh& mesh) {
     for (const ase::AseVertex& v : mesh.vertices) FUZZ_CHECK(Finite(v.x) && Finite(v.y) && Finite(v.z));
     for (const ase::AseFace& f : mesh.faces)  // every face index inside its vertex list
@@ -29,6 +29,25 @@ inline void CheckMesh(const ase::AseMesh& mesh) {
 #endif
 #if ASE_STEP_NUMBER == 21
     FUZZ_CHECK(FiniteMatrix(mesh.tmWorld));
+#endif
+#if ASE_STEP_NUMBER >= 33
+    // asa33 (section 3.3): a sub-material id a face (none from a binary file, asa31's format has
+    // none); colour faces inside the colours, none or one a face.
+    FUZZ_CHECK(mesh.faceMtlIds.empty() || mesh.faceMtlIds.size() == mesh.faces.size());
+    for (int id : mesh.faceMtlIds) FUZZ_CHECK(id >= 0);
+    for (const ase::AseVertex& c : mesh.cvertices) FUZZ_CHECK(Finite(c.x) && Finite(c.y) && Finite(c.z));
+    FUZZ_CHECK(mesh.cfaces.empty() || mesh.cfaces.size() == mesh.faces.size());
+    for (const ase::AseFace& f : mesh.cfaces)
+        FUZZ_CHECK(Inside(f.a, mesh.cvertices.size()) && Inside(f.b, mesh.cvertices.size()) &&
+                   Inside(f.c, mesh.cvertices.size()));
+#endif
+#if ASE_STEP_NUMBER >= 34
+    // asa34 (section 3.4): smoothing groups a face; normals none, or one a face and three a face.
+    FUZZ_CHECK(mesh.faceSmoothing.empty() || mesh.faceSmoothing.size() == mesh.faces.size());
+    FUZZ_CHECK(mesh.faceNormals.empty() || mesh.faceNormals.size() == mesh.faces.size());
+    FUZZ_CHECK(mesh.cornerNormals.size() == mesh.faceNormals.size() * 3);
+    for (const glm::vec3& n : mesh.faceNormals) FUZZ_CHECK(Finite(n.x) && Finite(n.y) && Finite(n.z));
+    for (const glm::vec3& n : mesh.cornerNormals) FUZZ_CHECK(Finite(n.x) && Finite(n.y) && Finite(n.z));
 #endif
 #if ASE_STEP_NUMBER >= 25
     FUZZ_CHECK(mesh.worldVertices.size() == mesh.vertices.size());
@@ -90,6 +109,13 @@ inline void CheckFile(const ase::AseFile& file) {
 #if ASE_STEP_NUMBER >= 23
     const ase::AseScene& scene = file.scene;
     FUZZ_CHECK(scene.ticksPerFrame > 0 && scene.frameSpeed > 0 && scene.firstFrame <= scene.lastFrame);
+#endif
+#if ASE_STEP_NUMBER >= 34
+    for (const ase::AseLight& light : file.lights) {  // each light a LIGHTOBJECT node of its own
+        FUZZ_CHECK(Inside(light.node, file.nodes.size()) && file.nodes[std::size_t(light.node)].kind == "LIGHTOBJECT");
+        FUZZ_CHECK(Finite(light.color.r) && Finite(light.color.g) && Finite(light.color.b));
+        FUZZ_CHECK(Finite(light.intensity) && Finite(light.hotspot) && Finite(light.falloff));
+    }
 #endif
 }
 #endif

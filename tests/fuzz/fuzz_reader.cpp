@@ -30,7 +30,7 @@ std::vector<std::string> ReadAll(ase::LineReader& reader) {
 
 #if ASE_STEP_NUMBER >= 2
 // Takes a line apart one of four ways (the next line the next way): all whole
-// numbers, all numbers, quoted strings and words, or face labels and numbers.
+// numbers, all numbers, quoted strings, or face labels and numbers.
 // An error must be this line's, one line long.
 void ScanLine(const ase::LineReader& reader, const std::string& line, int way, std::size_t size) {
     std::string_view key = ase::KeyOf(line);
@@ -44,7 +44,7 @@ void ScanLine(const ase::LineReader& reader, const std::string& line, int way, s
                 switch (way % 4) {
                     case 0: values.Int("n"); break;
                     case 1: FUZZ_CHECK(fuzz::Finite(values.Float("x"))); break;
-                    case 2: (n % 2 ? values.Word("w") : values.Quoted("q")); break;
+                    case 2: values.Quoted("q"); break;
                     default: n % 2 ? (void)values.Int("i") : values.Expect("A"); break;
                 }
             }

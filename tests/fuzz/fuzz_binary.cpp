@@ -1,0 +1,62 @@
+// tests/fuzz/fuzz_binary.cpp - libFuzzer target of asa31's binary reader (section 3.1) (asa31 on).
+// An input that starts with the binary magic is read by LoadBinaryFile and must pass every
+// check of fuzz_model.h. Any other input is read as text (LoadAseFile); when it loads, it is
+// written as a binary file and read back, and the round trip must give the same arrays,
+// names and parents: so the writer is fuzzed too, and the text seeds reach the binary reader.
+#include <cstring>
+
+#include "binary_format.h"
+#include "fuzz_model.h"
+
+namespace {
+
+template <class T>
+bool SameArray(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// What binary_format.h says the file holds (section 3.1: everything asa26 reads).
+void CheckSame(const ase::AseFile& text, const ase::AseFile& binary) {
+    FUZZ_CHECK(text.geometries.size() == binary.geometries.size());
+    for (std::size_t g = 0; g < text.geometries.size(); ++g) {
+        const ase::AseMesh &a = text.geometries[g], &b = binary.geometries[g];
+        FUZZ_CHECK(SameArray(a.vertices, b.vertices) && SameArray(a.faces, b.faces));
+        FUZZ_CHECK(SameArray(a.tvertices, b.tvertices) && SameArray(a.tfaces, b.tfaces));
+        FUZZ_CHECK(SameArray(a.worldVertices, b.worldVertices));
+        FUZZ_CHECK(a.node == b.node && a.materialRef == b.materialRef);
+    }
+    FUZZ_CHECK(text.materials.size() == binary.materials.size());
+    FUZZ_CHECK(text.nodes.size() == binary.nodes.size());
+    for (std::size_t n = 0; n < text.nodes.size(); ++n) {
+        const ase::AseNode &a = text.nodes[n], &b = binary.nodes[n];
+        FUZZ_CHECK(a.name == b.name && a.kind == b.kind && a.parent == b.parent);
+        FUZZ_CHECK(std::memcmp(&a.tmWorld, &b.tmWorld, sizeof a.tmWorld) == 0);
+        FUZZ_CHECK(SameArray(a.track.position, b.track.position) && SameArray(a.track.rotation, b.track.rotation) &&
+                   SameArray(a.track.scale, b.track.scale));
+    }
+    FUZZ_CHECK(text.scene.ticksPerFrame == binary.scene.ticksPerFrame);
+    FUZZ_CHECK(text.scene.firstFrame == binary.scene.firstFrame && text.scene.lastFrame == binary.scene.lastFrame);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string& path = fuzz::WriteInput(data, size);
+    const bool binary = size >= sizeof ase::binary::kMagic &&
+                        std::memcmp(data, ase::binary::kMagic, sizeof ase::binary::kMagic) == 0;
+    try {
+        if (binary) {
+            fuzz::CheckFile(ase::binary::LoadBinaryFile(path));
+            return 0;
+        }
+        ase::AseFile text = ase::LoadAseFile(path);
+        static const std::string written = fuzz::MemoryFile("ase-fuzz-binary");
+        ase::binary::WriteBinaryFile(text, written);
+        ase::AseFile back = ase::binary::LoadBinaryFile(written);  // a file we wrote: it must load
+        fuzz::CheckFile(back);
+        CheckSame(text, back);
+    } catch (const ase::InputError& e) {
+        fuzz::CheckError(e, path, size, binary);
+    }
+    return 0;
+}
