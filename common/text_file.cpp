@@ -3,22 +3,23 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "common/error.h"
 
 namespace ase {
 namespace {
 
+constexpr std::size_t kBufferSize = 1 << 16;
+
 // UTF-16 to 8-bit text: ASCII stays as it is, anything else becomes UTF-8.
-std::string FromUtf16(const std::string& bytes, bool bigEndian) {
-    std::string out;
+std::vector<char> FromUtf16(const std::vector<char>& bytes, bool bigEndian) {
+    std::vector<char> out;
     out.reserve(bytes.size() / 2);
     auto unit = [&](size_t i) {
         unsigned char hi = bytes[i + (bigEndian ? 0 : 1)], lo = bytes[i + (bigEndian ? 1 : 0)];
         return unsigned(hi) << 8 | lo;
     };
+    auto put = [&](unsigned byte) { out.push_back(char(byte)); };
     for (size_t i = 2; i + 1 < bytes.size(); i += 2) {
         unsigned code = unit(i);
         if (code >= 0xD800 && code < 0xDC00 && i + 3 < bytes.size()) {  // surrogate pair
@@ -29,45 +30,96 @@ std::string FromUtf16(const std::string& bytes, bool bigEndian) {
             }
         }
         if (code < 0x80) {
-            out += char(code);
+            put(code);
         } else if (code < 0x800) {
-            out += char(0xC0 | code >> 6);
-            out += char(0x80 | (code & 0x3F));
+            put(0xC0 | code >> 6), put(0x80 | (code & 0x3F));
         } else if (code < 0x10000) {
-            out += char(0xE0 | code >> 12);
-            out += char(0x80 | (code >> 6 & 0x3F));
-            out += char(0x80 | (code & 0x3F));
+            put(0xE0 | code >> 12), put(0x80 | (code >> 6 & 0x3F)), put(0x80 | (code & 0x3F));
         } else {
-            out += char(0xF0 | code >> 18);
-            out += char(0x80 | (code >> 12 & 0x3F));
-            out += char(0x80 | (code >> 6 & 0x3F));
-            out += char(0x80 | (code & 0x3F));
+            put(0xF0 | code >> 18), put(0x80 | (code >> 12 & 0x3F)), put(0x80 | (code >> 6 & 0x3F));
+            put(0x80 | (code & 0x3F));
         }
     }
     return out;
 }
 
-bool OnlyBlanks(const std::string& text) { return text.find_first_not_of(" \t\r\n") == std::string::npos; }
+bool StartsWith(const std::vector<char>& bytes, std::size_t size, const char* mark) {
+    std::size_t n = std::strlen(mark);
+    return size >= n && std::memcmp(bytes.data(), mark, n) == 0;
+}
 
 }  // namespace
 
-std::string ReadTextFile(const std::string& path) {
-    auto fail = [&](const std::string& what) { throw InputError(path, 0, what); };
+TextFile::TextFile(std::string path) : path_(std::move(path)), buffer_(kBufferSize) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) fail("is a directory, not an ASE file");
-    std::ifstream file(path, std::ios::binary);
-    if (!file) fail("cannot open file (" + std::string(std::strerror(errno)) + ")");
-    std::string text(std::istreambuf_iterator<char>(file), {});
-    if (file.bad()) fail("cannot read file");
-
-    // Byte-order marks: UTF-8 is dropped, UTF-16 is converted.
-    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
-    else if (text.compare(0, 2, "\xFF\xFE") == 0) text = FromUtf16(text, false);
-    else if (text.compare(0, 2, "\xFE\xFF") == 0) text = FromUtf16(text, true);
-
-    if (OnlyBlanks(text)) fail("file is empty");
-    if (text.find('\0') != std::string::npos) fail("not a text file (it holds NUL bytes)");
-    return text;
+    if (std::filesystem::is_directory(path_, ec)) Fail("is a directory, not an ASE file");
+    file_.reset(std::fopen(path_.c_str(), "rb"));
+    if (!file_) Fail("cannot open file (" + std::string(std::strerror(errno)) + ")");
+    // The first buffer tells the encoding.
+    if (!Fill()) Fail("file is empty");
+    if (StartsWith(buffer_, end_, "\xFF\xFE") || StartsWith(buffer_, end_, "\xFE\xFF")) {
+        bool bigEndian = buffer_[0] == '\xFE';
+        std::vector<char> whole(buffer_.begin(), buffer_.begin() + long(end_));
+        while (Fill()) whole.insert(whole.end(), buffer_.begin(), buffer_.begin() + long(end_));
+        buffer_ = FromUtf16(whole, bigEndian);
+        file_.reset();  // the converted text is all there is: Fill() has nothing more
+        begin_ = 0, end_ = buffer_.size();
+        if (std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
+    } else {
+        if (StartsWith(buffer_, end_, "\xEF\xBB\xBF")) start_ = 3, begin_ = 3;
+        checkText_ = true;
+        if (std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
+    }
+    // Nothing but blanks in the first buffer and no more: an empty file.
+    std::string_view first(buffer_.data() + begin_, end_ - begin_);
+    if (first.find_first_not_of(" \t\r\n") == std::string_view::npos && (!file_ || std::feof(file_.get())))
+        Fail("file is empty");
 }
+
+bool TextFile::Fill() {
+    if (!file_) return false;
+    begin_ = 0;
+    end_ = std::fread(buffer_.data(), 1, buffer_.size(), file_.get());
+    if (std::ferror(file_.get())) Fail("cannot read file");
+    if (checkText_ && std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
+    return end_ > 0;
+}
+
+bool TextFile::ReadLine(std::string_view& line) {
+    joined_.clear();
+    for (;;) {
+        if (begin_ == end_ && !Fill()) {  // the end of the file: the last line may have no '\n'
+            line = joined_;
+            return !joined_.empty();
+        }
+        const char* from = buffer_.data() + begin_;
+        const char* newline = static_cast<const char*>(std::memchr(from, '\n', end_ - begin_));
+        if (newline == nullptr) {  // the line goes on in the next buffer
+            joined_.append(from, end_ - begin_);
+            begin_ = end_;
+            continue;
+        }
+        std::size_t length = std::size_t(newline - from);
+        begin_ += length + 1;
+        if (joined_.empty()) {
+            line = std::string_view(from, length);  // the usual case: no copy
+        } else {
+            joined_.append(from, length);
+            line = joined_;
+        }
+        return true;
+    }
+}
+
+void TextFile::Rewind() {
+    if (!file_) {  // a converted UTF-16 file: all of it is in the buffer
+        begin_ = 0;
+        return;
+    }
+    if (std::fseek(file_.get(), start_, SEEK_SET) != 0) Fail("cannot read file");
+    begin_ = end_ = 0;
+}
+
+void TextFile::Fail(const std::string& what) const { throw InputError(path_, 0, what); }
 
 }  // namespace ase

@@ -1,17 +1,45 @@
-// common/text_file.h - a file's bytes as 8-bit text, for the line reader of asa01.
+// common/text_file.h - a file's lines as 8-bit text, for the line reader of asa01.
 //
 // Not a lesson: the original reads its files with fopen/fgets and knows only ASCII.
-// Real exports also come as UTF-8 with a byte-order mark and as UTF-16 (Unicode
-// builds of Max), so this reads the whole file, drops a UTF-8 mark and turns UTF-16
-// into UTF-8; keywords and numbers then read the same in every encoding.
+// This reads the same way, a buffer at a time, so a file is never held whole and its
+// size costs no memory. Real exports also come as UTF-8 with a byte-order mark and as
+// UTF-16 (Unicode builds of Max): the UTF-8 mark is skipped, and a UTF-16 file is
+// turned into UTF-8 in memory first (those are small); keywords and numbers then read
+// the same in every encoding.
 #pragma once
 
+#include <cstdio>
+#include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace ase {
 
-// Throws InputError (line 0) when the file cannot be opened or read, is a directory,
-// is empty, or is not text (it holds NUL bytes).
-std::string ReadTextFile(const std::string& path);
+class TextFile {
+public:
+    // Throws InputError (line 0) when the file cannot be opened or read, is a directory,
+    // is empty, or is not text (it holds NUL bytes: found in the first buffer at once,
+    // later ones when they are read).
+    explicit TextFile(std::string path);
+
+    // The next line without its '\n'; false at the end of the file. The view is valid
+    // until the next call.
+    bool ReadLine(std::string_view& line);
+
+    void Rewind();  // back to the first line
+
+private:
+    bool Fill();  // reads the next buffer of the file; false at its end
+    [[noreturn]] void Fail(const std::string& what) const;
+
+    std::string path_;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, std::fclose};  // none for UTF-16
+    long start_ = 0;            // where the text starts: after a UTF-8 byte-order mark
+    bool checkText_ = false;    // refuse NUL bytes in what Fill() reads (not in UTF-16's raw bytes)
+    std::vector<char> buffer_;  // the bytes read and not yet returned: [begin_, end_)
+    std::size_t begin_ = 0, end_ = 0;
+    std::string joined_;        // a line that runs over the end of the buffer, put together
+};
 
 }  // namespace ase

@@ -6,11 +6,14 @@
 // trims each line (spaces, tabs, CR and LF at both ends), so that the parser only
 // ever sees "*KEY values". Where the original read into a fixed char buffer with
 // fgets, this reader holds lines in std::string: a line of any length is read whole.
+// Like fgets, it reads the file a buffer at a time (common/text_file.h): never all of it.
 #pragma once
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "common/text_file.h"
 
 namespace ase {
 
@@ -51,9 +54,9 @@ private:
 
 class LineReader {
 public:
-    // Opens and reads the whole file (common/text_file.h: byte-order marks and
-    // UTF-16 are handled there). Throws InputError when it cannot be read, or its
-    // first line is not *3DSMAX_ASCIIEXPORT.
+    // Opens the file (common/text_file.h: byte-order marks and UTF-16 are handled
+    // there). Throws InputError when it cannot be read, or its first line is not
+    // *3DSMAX_ASCIIEXPORT.
     explicit LineReader(std::string path);
 
     // The next line, trimmed; false at the end of the file. Keeps count of the
@@ -70,8 +73,7 @@ public:
 
 private:
     std::string path_;
-    std::string text_;  // the whole file, as 8-bit text
-    size_t next_ = 0;   // where the next line starts
+    TextFile file_;
     int line_ = 0;
     std::vector<int> openBlocks_;  // line numbers of the '{' not yet closed
 };

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "common/text_file.h"
 
 namespace ase {
 namespace {
@@ -27,26 +26,25 @@ std::string_view Trim(std::string_view line) {
     return line.substr(first, last - first + 1);
 }
 
-LineReader::LineReader(std::string path) : path_(std::move(path)), text_(ReadTextFile(path_)) {
+LineReader::LineReader(std::string path) : path_(std::move(path)), file_(path_) {
     // The first line names the format; anything else is not an ASE export.
     std::string first;
     ReadLine(first);
     if (!StartsWithNoCase(first, "*3DSMAX_ASCIIEXPORT")) Fail("not an ASE file: the first line is not *3DSMAX_ASCIIEXPORT");
-    next_ = 0;
+    file_.Rewind();
     line_ = 0;
+    openBlocks_.clear();
 }
 
 bool LineReader::ReadLine(std::string& line) {
-    if (next_ >= text_.size()) {
+    std::string_view raw;
+    if (!file_.ReadLine(raw)) {
         if (!openBlocks_.empty())
             Fail("the file ends inside the block opened at line " + std::to_string(openBlocks_.back()) +
                  " (truncated?)");
         return false;
     }
-    size_t end = text_.find('\n', next_);
-    if (end == std::string::npos) end = text_.size();
-    line.assign(Trim(std::string_view(text_).substr(next_, end - next_)));
-    next_ = end + 1;
+    line.assign(Trim(raw));
     ++line_;
 
     if (line == "}") {
@@ -60,7 +58,7 @@ bool LineReader::ReadLine(std::string& line) {
 
 // asa11: back to the first line, for the second pass over the file.
 void LineReader::Rewind() {
-    next_ = 0;
+    file_.Rewind();
     line_ = 0;
     openBlocks_.clear();
 }

@@ -76,6 +76,26 @@ TEST(LineReader, ReadsALineOfAnyLength) {
     EXPECT_EQ(line.size(), longName.size() + 13);
 }
 
+// The reader takes the file a buffer (64 KB) at a time: lines that cross from one buffer
+// into the next, and a last line with no '\n', come back whole and in order.
+TEST(LineReader, ReadsLinesAcrossItsBuffers) {
+    std::string text = kHeader, expected = "*3DSMAX_ASCIIEXPORT\t200|";
+    for (int i = 0; text.size() < 300000; ++i) {
+        std::string line = "*MESH_VERTEX " + std::string(size_t(i % 97), 'x') + " " + std::to_string(i);
+        text += line + (i % 3 ? "\n" : "\r\n");
+        expected += line + "|";
+    }
+    text += "*LAST";
+    ase::LineReader reader(WriteFile("buffers.ASE", text));
+    EXPECT_EQ(ReadAll(reader), expected + "*LAST|");
+}
+
+TEST(LineReader, FindsANulByteBeyondTheFirstBuffer) {
+    std::string text = kHeader + std::string(200000, ' ') + "\n" + std::string("a\0b\n", 4);
+    ase::LineReader reader(WriteFile("late_nul.ASE", text));
+    EXPECT_EQ(ErrorOf([&] { ReadAll(reader); }), "0: not a text file (it holds NUL bytes)");
+}
+
 TEST(LineReader, SkipsAUtf8ByteOrderMark) {
     ase::LineReader reader(WriteFile("bom.ASE", "\xEF\xBB\xBF" + kHeader + "*COMMENT \"x\"\n"));
     EXPECT_EQ(ReadAll(reader), "*3DSMAX_ASCIIEXPORT\t200|*COMMENT \"x\"|");
@@ -119,6 +139,10 @@ TEST(LineReader, RewindsToTheFirstLine) {
     reader.Rewind();
     EXPECT_EQ(reader.Line(), 0);
     EXPECT_EQ(ReadAll(reader), first);
+    ase::LineReader marked(WriteFile("rewind_bom.ASE", "\xEF\xBB\xBF" + kHeader + "*A {\n}\n"));
+    ReadAll(marked);
+    marked.Rewind();  // back to the first byte after the mark
+    EXPECT_EQ(ReadAll(marked), first);
 }
 #endif
 
