@@ -11,6 +11,8 @@
 #                      (no render arrays, no camera box), the formats compared alone
 #   assimp info        assimp's importer on the ASE file
 #   fgets + sscanf     tests/bench_fgets.c: the original's own loop, vertices and faces only
+# and then the text load of every step that parses meshes (asa03 on: each carries the
+# reader of asa01), each against the loop in the same run.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -51,4 +53,14 @@ echo "binary load: $(ratio "${wall[asa31 text load]}" "${wall[asa31 binary load]
 echo "binary file only: $(ratio "${wall[asa31 text, file only]}" "${wall[asa31 binary, file only]}") x faster than the text file only (wall), $(ratio "${cpu[asa31 text, file only]}" "${cpu[asa31 binary, file only]}") x (CPU)"
 [ -n "${wall[fgets + sscanf (C)]+x}" ] &&
   echo "text load: $(ratio "${wall[asa31 text load]}" "${wall[fgets + sscanf (C)]}") x the fgets + sscanf loop (wall), $(ratio "${cpu[asa31 text load]}" "${cpu[fgets + sscanf (C)]}") x (CPU)"
+
+# Every step from asa03 on: the text load (--load-only; asa03 prints its arrays to /dev/null).
+printf '\n%-28s %10s %10s %10s %14s\n' "text load, every step" "wall s" "CPU s" "peak MB" "x the loop"
+for dir in steps/asa*/; do
+  step=$(basename "$dir")
+  [ "$((10#${step:3:2}))" -ge 3 ] || continue
+  if "$bin/$step" --help 2>&1 | grep -q -- --load-only; then args=(--load-only); else args=(--out /dev/null); fi
+  read -r w c m < <(measure "$bin/$step" "$grid" "${args[@]}")
+  printf '%-28s %10s %10s %10.1f %14s\n' "$step" "$w" "$c" "$m" "$(ratio "$w" "${wall[fgets + sscanf (C)]:-0}")"
+done
 exit 0
