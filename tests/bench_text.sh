@@ -56,8 +56,8 @@ echo "binary file only: $(ratio "${wall[asa31 text, file only]}" "${wall[asa31 b
 
 # Every step from asa03 on: the text load (--load-only; asa03 prints its arrays to /dev/null).
 printf '\n%-28s %10s %10s %10s %14s\n' "text load, every step" "wall s" "CPU s" "peak MB" "x the loop"
-for dir in steps/asa*/; do
-  step=$(basename "$dir")
+for folder in steps/asa*/; do
+  step=$(basename "$folder")
   [ "$((10#${step:3:2}))" -ge 3 ] || continue
   if "$bin/$step" --help 2>&1 | grep -q -- --load-only; then args=(--load-only); else args=(--out /dev/null); fi
   read -r w c m < <(measure "$bin/$step" "$grid" "${args[@]}")

@@ -48,8 +48,9 @@ const docsPages = fs.readdirSync(path.join(repo, "docs")).filter((n) => n.endsWi
 // One line of "what it adds" per step, from the README's series table.
 const adds = {};
 for (const line of fs.readFileSync(path.join(repo, "README.md"), "utf8").split("\n")) {
-  const m = /^\|\s*\[?(asa\d+_\w+)\]?[^|]*\|\s*([\d.]+)\s*\|\s*(.*?)\s*\|\s*$/.exec(line);
-  if (m) adds[m[1]] = { lesson: m[2], what: m[3] };
+  // | [asa01_text_read](steps/asa01_text_read/) | 1.1, a simple 3D model | what it adds |
+  const m = /^\|\s*\[?(asa\d+_\w+)\]?[^|]*\|\s*([\d.]+),?\s*([^|]*?)\s*\|\s*(.*?)\s*\|\s*$/.exec(line);
+  if (m) adds[m[1]] = { lesson: m[2], title: m[3], what: m[4] };
 }
 
 // --- Where a repository file goes in the site ----------------------------------------
@@ -196,7 +197,7 @@ for (const [i, step] of steps.entries()) {
   const diff = stepDiff(step, i);
   const diffTitle = diff.from ? `The code: ${step} against ${diff.from}` : `The code: all of ${step} (the first step)`;
   const body = `${nav}
-<p class="lesson-line">Lesson ${escapeHtml(info.lesson)}: ${renderMarkdown(info.what, "README.md", file).replace(/^<p>|<\/p>\s*$/g, "")}</p>
+<p class="lesson-line">Section ${escapeHtml(info.lesson)}${info.title ? ", " + escapeHtml(info.title) : ""}: ${renderMarkdown(info.what, "README.md", file).replace(/^<p>|<\/p>\s*$/g, "")}</p>
 ${panel}
 <article class="notes">
 ${notes}
