@@ -15,7 +15,8 @@ std::string Reader::String(StringRef ref, std::uint64_t fieldOffset) const {
                               " bytes is outside section STRINGS (" + std::to_string(table_[kStrings].count) + " bytes)");
     std::string text(reinterpret_cast<const char*>(&bytes_[table_[kStrings].offset + ref.offset]), ref.length);
     // A name from text is one line: no line break or NUL (and so every message stays one line).
-    std::size_t bad = text.find_first_of(std::string("\n\r\0", 3));
+    // A CR is not one: the text reader ends lines at LF only, so a CR can sit inside a quoted name.
+    std::size_t bad = text.find_first_of(std::string("\n\0", 2));
     if (bad != std::string::npos)
         Fail(table_[kStrings].offset + ref.offset + bad, "a string holds a line break or NUL byte, which no text file can");
     return text;

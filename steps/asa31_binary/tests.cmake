@@ -48,3 +48,8 @@ ase_test(NAME ${STEP}.round_trip_corpus
          COMMAND bash ${TESTS_DIR}/binary_roundtrip.sh all $<TARGET_FILE:${STEP}> ${CORPUS} ${ASE_MODELS_DIR}
                  ${OUT_DIR}/${STEP}/roundtrip_all)
 set_tests_properties(${STEP}.print_world_text_equals_binary ${STEP}.round_trip_corpus PROPERTIES LABELS "corpus")
+# The same round trip over the malformed corpus: what the text reader takes, the binary
+# form must give back (fuzz_binary found a name with a CR inside that it did not).
+ase_test(NAME ${STEP}.round_trip_malformed
+         COMMAND bash ${TESTS_DIR}/binary_roundtrip.sh all $<TARGET_FILE:${STEP}> ${TESTS_DIR}/malformed ${ASE_MODELS_DIR}
+                 ${OUT_DIR}/${STEP}/roundtrip_malformed)
