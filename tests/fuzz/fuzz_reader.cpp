@@ -63,10 +63,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         ase::LineReader reader(path);
         std::vector<std::string> lines = ReadAll(reader);
+        std::string line;
 #if ASE_STEP_NUMBER >= 11  // Rewind is asa11's: the second pass must read the same lines
         reader.Rewind();
         FUZZ_CHECK(reader.Line() == 0 && reader.Depth() == 0);
-        std::string line;
         for (std::size_t i = 0; i < lines.size(); ++i) {
             FUZZ_CHECK(reader.ReadLine(line));
             FUZZ_CHECK(line == lines[i]);
@@ -76,7 +76,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
 #elif ASE_STEP_NUMBER >= 2
         ase::LineReader again(path);
-        std::string line;
         for (std::size_t i = 0; i < lines.size(); ++i) {
             FUZZ_CHECK(again.ReadLine(line));
             FUZZ_CHECK(line == lines[i]);
