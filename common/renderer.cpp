@@ -371,18 +371,14 @@ void Renderer::Use(const Program& program) {
     glUniform2fv(program.lightCone, count, glm::value_ptr(cones[0]));
 }
 
-void Renderer::Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
-    Use(program);
-    glUniformMatrix4fv(program.world, 1, GL_FALSE, glm::value_ptr(world));
-    if (program.normalMatrix >= 0) {
-        glm::mat3 normalMatrix = NormalMatrix(world);
-        glUniformMatrix3fv(program.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
-    }
+// A surface's colour, map placement, vertex colours, opacity and (lit programs) material,
+// and its texture bound; true when it is textured.
+bool Renderer::ApplySurface(const Program& program, const Surface& surface) {
     glUniform3fv(program.color, 1, glm::value_ptr(surface.diffuse));
     glUniformMatrix3fv(program.uvTransform, 1, GL_FALSE, glm::value_ptr(surface.uvTransform));
     glUniform1i(program.vertexColors, surface.hasVertexColors && showVertexColors ? 1 : 0);
     glUniform1f(program.opacity, surface.opacity);
-    if (&program == &lit_) {
+    if (&program == &lit_ || &program == &litInstanced_) {
         glUniform3fv(program.ambient, 1, glm::value_ptr(surface.ambient));
         glUniform3fv(program.specular, 1, glm::value_ptr(surface.specular));
         glUniform1f(program.shininess, surface.shininess);
@@ -393,6 +389,17 @@ void Renderer::Draw(const Program& program, const GpuMesh& mesh, const glm::mat4
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, surface.texture->Id());
     }
+    return textured;
+}
+
+void Renderer::Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface) {
+    Use(program);
+    glUniformMatrix4fv(program.world, 1, GL_FALSE, glm::value_ptr(world));
+    if (program.normalMatrix >= 0) {
+        glm::mat3 normalMatrix = NormalMatrix(world);
+        glUniformMatrix3fv(program.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    }
+    bool textured = ApplySurface(program, surface);
     bool blended = surface.opacity < 1.0f;
     if (blended) {
         glEnable(GL_BLEND);  // the frame's alpha stays 1 (screenshots are RGBA)
@@ -443,21 +450,7 @@ void Renderer::DrawLitInstanced(const GpuMesh& mesh, const InstanceBuffer& world
 void Renderer::DrawInstanced(const Program& program, const GpuMesh& mesh, const InstanceBuffer& worlds,
                              std::size_t offset, std::size_t count, const Surface& surface) {
     Use(program);
-    glUniform3fv(program.color, 1, glm::value_ptr(surface.diffuse));
-    glUniformMatrix3fv(program.uvTransform, 1, GL_FALSE, glm::value_ptr(surface.uvTransform));
-    glUniform1i(program.vertexColors, surface.hasVertexColors && showVertexColors ? 1 : 0);
-    glUniform1f(program.opacity, surface.opacity);
-    if (&program == &litInstanced_) {
-        glUniform3fv(program.ambient, 1, glm::value_ptr(surface.ambient));
-        glUniform3fv(program.specular, 1, glm::value_ptr(surface.specular));
-        glUniform1f(program.shininess, surface.shininess);
-    }
-    bool textured = surface.texture != nullptr && !surface.texture->Empty();
-    glUniform1i(program.textured, textured ? 1 : 0);
-    if (textured) {
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, surface.texture->Id());
-    }
+    bool textured = ApplySurface(program, surface);
     mesh.DrawInstanced(worlds.Id(), offset, GLsizei(count), surface.firstIndex, surface.indexCount, wireframe_);
     if (textured) glBindTexture(GL_TEXTURE_2D, 0);
 }

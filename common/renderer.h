@@ -144,6 +144,7 @@ private:
     };
     static Program Build(const char* vertexSource, const char* fragmentSource);
     void Use(const Program& program);
+    bool ApplySurface(const Program& program, const Surface& surface);
     void Draw(const Program& program, const GpuMesh& mesh, const glm::mat4& world, const Surface& surface);
     void DrawInstanced(const Program& program, const GpuMesh& mesh, const InstanceBuffer& worlds, std::size_t offset,
                        std::size_t count, const Surface& surface);
