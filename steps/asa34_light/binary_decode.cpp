@@ -135,6 +135,15 @@ void Reader::DecodeMesh(std::uint64_t i, const AseFile& file, AseMesh& mesh) con
     const std::string what = "mesh " + std::to_string(i) + " (\"" + mesh.nodeName + "\")";
     if (record.node < 0 || std::uint64_t(record.node) >= file.nodes.size())
         Fail(OffsetOf(kMeshes, i, 8), what + " belongs to node " + std::to_string(record.node) + " of " + std::to_string(file.nodes.size()));
+    // As the text gives them: each mesh has a GEOMOBJECT node of its own, in file order.
+    const AseNode& node = file.nodes[std::size_t(record.node)];
+    if (node.kind != "GEOMOBJECT")
+        Fail(OffsetOf(kMeshes, i, 8), what + " belongs to node " + std::to_string(record.node) + " of kind \"" +
+                                          node.kind + "\", not a GEOMOBJECT");
+    if (i > 0 && record.node <= file.geometries[i - 1].node)
+        Fail(OffsetOf(kMeshes, i, 8), what + " belongs to node " + std::to_string(record.node) +
+                                          ", not one after the node of the mesh before it (" +
+                                          std::to_string(file.geometries[i - 1].node) + ")");
     if (record.materialRef < -1 || record.materialRef >= std::int64_t(file.materials.size()))
         Fail(OffsetOf(kMeshes, i, 12), what + " uses material " + std::to_string(record.materialRef) + " of " +
                                            std::to_string(file.materials.size()));

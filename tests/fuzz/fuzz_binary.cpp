@@ -3,7 +3,9 @@
 // check of fuzz_model.h. Any other input is read as text (LoadAseFile); when it loads, it is
 // written as a binary file and read back, and the round trip must give the same arrays,
 // names and parents: so the writer is fuzzed too, and the text seeds reach the binary reader.
+// A binary input is read twice: as it is, and with its checksum made right (see below).
 #include <cstring>
+#include <vector>
 
 #include "binary_format.h"
 #include "fuzz_model.h"
@@ -46,7 +48,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                         std::memcmp(data, ase::binary::kMagic, sizeof ase::binary::kMagic) == 0;
     try {
         if (binary) {
-            fuzz::CheckFile(ase::binary::LoadBinaryFile(path));
+            try {
+                fuzz::CheckFile(ase::binary::LoadBinaryFile(path));
+            } catch (const ase::InputError& e) {
+                fuzz::CheckError(e, path, size, true);
+            }
+            // Most mutations break the checksum, which is checked before the sections are
+            // decoded: the same bytes again with the checksum made right, to reach the decoder.
+            if (size > ase::binary::kHeaderSize) {
+                std::vector<std::uint8_t> sealed(data, data + size);
+                std::uint64_t sum = ase::binary::Fnv1a(sealed.data() + ase::binary::kHeaderSize,
+                                                       size - ase::binary::kHeaderSize);
+                std::memcpy(&sealed[32], &sum, sizeof sum);  // little-endian, as the format is
+                const std::string& resealed = fuzz::WriteInput(sealed.data(), sealed.size());
+                fuzz::CheckFile(ase::binary::LoadBinaryFile(resealed));
+            }
             return 0;
         }
         ase::AseFile text = ase::LoadAseFile(path);

@@ -147,6 +147,11 @@ def main():
     Model.seal(data)
     cases["BIN_LINE_BREAK_IN_NAME"] = bytes(data)
     edit("BIN_TFACE_COUNT_DISAGREES", "<I", off[4] + 60, 5, reseal=True)
+    data = bytearray(good)
+    at = data.index(b"GEOMOBJECT", off[0])
+    data[at + 9] = ord("X")  # the mesh's node is a "GEOMOBJECX": no geometry's node (fuzz finding 9)
+    Model.seal(data)
+    cases["BIN_MESH_NODE_NOT_GEOMOBJECT"] = bytes(data)
 
     for name, data in cases.items():
         with open(os.path.join(out, name + ".asb"), "wb") as f:
