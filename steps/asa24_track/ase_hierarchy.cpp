@@ -92,9 +92,14 @@ void AseParser::ToLocalSpace(AseFile& file) {
         node.tmLocal = glm::inverse(parentWorld) * node.tmWorld;
     }
     for (AseMesh& mesh : file.geometries) {
-        glm::mat4 toLocal = glm::inverse(file.nodes[size_t(mesh.node)].tmWorld);
+        const AseNode& node = file.nodes[size_t(mesh.node)];
+        glm::mat4 toLocal = glm::inverse(node.tmWorld);
         for (AseVertex& v : mesh.vertices) {
             glm::vec4 local = toLocal * glm::vec4(v.x, v.y, v.z, 1.0f);
+            // An invertible matrix can still have an inverse whose products leave the float range.
+            if (!std::isfinite(local.x) || !std::isfinite(local.y) || !std::isfinite(local.z))
+                throw InputError(reader_.Path(), node.line, "the *NODE_TM of \"" + node.name +
+                                                                "\" takes a vertex beyond the float range to local space");
             v = AseVertex{local.x, local.y, local.z};
         }
     }
