@@ -32,8 +32,10 @@ make_case() {
       [ -f "$made/long_number.ASE" ] || mv "$made/long_number.ASE.$$" "$made/long_number.ASE"
       echo "$made/long_number.ASE" ;;
     BIN_*)  # section 3.1's binary files, written by make_binary_cases.py once for every step
-      [ -d "$made/binary" ] || { python3 "$here/make_binary_cases.py" "$made/binary.$$" && mv -T "$made/binary.$$" "$made/binary" 2>/dev/null; rm -rf "$made/binary.$$"; }
-      echo "$made/binary/$1.asb" ;;
+      # (the folder is named by the script's checksum: a changed script writes them anew)
+      bin="$made/binary-$(cksum < "$here/make_binary_cases.py" | cut -d' ' -f1)"
+      [ -d "$bin" ] || { python3 "$here/make_binary_cases.py" "$bin.$$" && mv -T "$bin.$$" "$bin" 2>/dev/null; rm -rf "$bin.$$"; }
+      echo "$bin/$1.asb" ;;
     *) echo "$here/$1" ;;
   esac
 }
