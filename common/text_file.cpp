@@ -64,12 +64,11 @@ TextFile::TextFile(std::string path) : path_(std::move(path)), buffer_(kBufferSi
         buffer_ = FromUtf16(whole, bigEndian);
         file_.reset();  // the converted text is all there is: Fill() has nothing more
         begin_ = 0, end_ = buffer_.size();
-        if (std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
-    } else {
-        if (StartsWith(buffer_, end_, "\xEF\xBB\xBF")) start_ = 3, begin_ = 3;
-        checkText_ = true;
-        if (std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
+    } else if (StartsWith(buffer_, end_, "\xEF\xBB\xBF")) {
+        start_ = 3, begin_ = 3;
     }
+    checkText_ = true;  // from here on every buffer must be text (UTF-16's raw bytes are not)
+    RefuseNul();
     // Nothing but blanks in the first buffer and no more: an empty file.
     std::string_view first(buffer_.data() + begin_, end_ - begin_);
     if (first.find_first_not_of(" \t\r\n") == std::string_view::npos && (!file_ || std::feof(file_.get())))
@@ -81,8 +80,12 @@ bool TextFile::Fill() {
     begin_ = 0;
     end_ = std::fread(buffer_.data(), 1, buffer_.size(), file_.get());
     if (std::ferror(file_.get())) Fail("cannot read file");
-    if (checkText_ && std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
+    if (checkText_) RefuseNul();
     return end_ > 0;
+}
+
+void TextFile::RefuseNul() const {
+    if (std::memchr(buffer_.data(), '\0', end_)) Fail("not a text file (it holds NUL bytes)");
 }
 
 bool TextFile::ReadLine(std::string_view& line) {

@@ -31,6 +31,7 @@ public:
 
 private:
     bool Fill();  // reads the next buffer of the file; false at its end
+    void RefuseNul() const;  // the buffer holds a NUL byte: not a text file
     [[noreturn]] void Fail(const std::string& what) const;
 
     std::string path_;

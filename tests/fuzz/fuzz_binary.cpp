@@ -66,6 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             return 0;
         }
         ase::AseFile text = ase::LoadAseFile(path);
+        fuzz::CheckFile(text);  // what the text gives must already be sound (finding 10 was not)
         static const std::string written = fuzz::MemoryFile("ase-fuzz-binary");
         ase::binary::WriteBinaryFile(text, written);
         ase::AseFile back = ase::binary::LoadBinaryFile(written);  // a file we wrote: it must load
