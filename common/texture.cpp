@@ -118,12 +118,12 @@ bool NameMatches(const std::string& entry, const std::string& name) {
     return false;
 }
 
-// The entry of `dir` that answers to `name`, or "".
+// The entry of `dir` that answers to `name`, or "". An image must be a regular file: a
+// path like "..\..\dev\stdin" would otherwise find a device or a pipe, and wait on it.
 std::string FindIn(const fs::path& dir, const std::string& name, bool wantDirectory) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        bool isDir = it->is_directory(ec);
-        if (isDir != wantDirectory) continue;
+        if (wantDirectory ? !it->is_directory(ec) : !it->is_regular_file(ec)) continue;
         std::string entry = it->path().filename().string();
         if (wantDirectory ? Lower(entry) == Lower(name) : NameMatches(entry, name)) return it->path().string();
     }

@@ -31,6 +31,12 @@ make_case() {
       [ -f "$made/long_number.ASE" ] || { sed -n '1,53p' "$pyramid"; printf '\t\t\t*MESH_VERTEX 0\t'; head -c 3000000 /dev/zero | tr '\0' '7'; printf '\t0.0\t0.0\n'; tail -n +55 "$pyramid"; } > "$made/long_number.ASE.$$"
       [ -f "$made/long_number.ASE" ] || mv "$made/long_number.ASE.$$" "$made/long_number.ASE"
       echo "$made/long_number.ASE" ;;
+    BITMAP_FIFO)  # the bitmap's name is a named pipe beside the model: not an image, and
+      # opening it would wait for a writer forever; the search takes regular files only
+      fifo="$made/bitmap_fifo"
+      [ -p "$fifo/asa00_orientation.bmp" ] || { mkdir -p "$fifo" && mkfifo "$fifo/asa00_orientation.bmp"; }
+      cp "$here/../../models/asa00_textured.ASE" "$fifo/bitmap_fifo.ASE"
+      echo "$fifo/bitmap_fifo.ASE" ;;
     BIN_*)  # section 3.1's binary files, written by make_binary_cases.py once for every step
       # (the folder is named by the script's checksum: a changed script writes them anew)
       bin="$made/binary-$(cksum < "$here/make_binary_cases.py" | cut -d' ' -f1)"
