@@ -1,6 +1,7 @@
 #include "common/renderer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <utility>
 
@@ -169,12 +170,15 @@ void GpuMesh::Release() {
     pendingIndices_.clear();
 }
 
-void GpuMesh::Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices) {
+void GpuMesh::Upload(std::vector<RenderVertex> vertices, std::vector<std::uint32_t> indices) {
     Release();
     if (vertices.empty() || indices.empty()) return;
-    pendingVertices_ = vertices;
-    pendingIndices_ = indices;
+    // Every index names a vertex of the mesh (the steps check the file's; the fuzz targets and
+    // the sanitizer build, which keep asserts, prove the arrays built from them).
+    assert(std::all_of(indices.begin(), indices.end(), [&](std::uint32_t i) { return i < vertices.size(); }));
     indexCount_ = GLsizei(indices.size());
+    pendingVertices_ = std::move(vertices);
+    pendingIndices_ = std::move(indices);
 }
 
 void GpuMesh::Realize() const {

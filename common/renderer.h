@@ -61,7 +61,8 @@ public:
     GpuMesh& operator=(const GpuMesh&) = delete;
     ~GpuMesh();
 
-    void Upload(const std::vector<RenderVertex>& vertices, const std::vector<std::uint32_t>& indices);
+    // Takes the arrays (a step hands them over with std::move: a big mesh is not copied).
+    void Upload(std::vector<RenderVertex> vertices, std::vector<std::uint32_t> indices);
     void Draw() const;       // indexed triangles
     void Draw(std::size_t firstIndex, std::size_t count) const;  // asa33 on: a range of them
     void DrawEdges() const;  // every triangle edge once, as lines (the wireframe)

@@ -9,6 +9,7 @@
 //   asa05_viewer_pyramid [MODEL] [--headless] [--screenshot FILE.png] [--size WxH]
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "ase_data.h"
@@ -26,6 +27,7 @@ public:
 
         std::vector<ase::RenderVertex> vertices;
         glm::vec3 boxMin(1e30f), boxMax(-1e30f);
+        vertices.reserve(mesh_.vertices.size());
         for (const ase::AseVertex& v : mesh_.vertices) {
             glm::vec3 p(v.x, v.y, v.z);  // already Y up: the parser swapped y and z
             vertices.push_back({p});
@@ -33,9 +35,10 @@ public:
             boxMax = glm::max(boxMax, p);
         }
         std::vector<std::uint32_t> indices;
+        indices.reserve(3 * mesh_.faces.size());
         for (const ase::AseFace& f : mesh_.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
-        gpuMesh_.Upload(vertices, indices);
-        if (!vertices.empty()) context.SetSceneBounds(boxMin, boxMax);
+        gpuMesh_.Upload(std::move(vertices), std::move(indices));
+        if (!mesh_.vertices.empty()) context.SetSceneBounds(boxMin, boxMax);
     }
 
     // --- Render: one draw call, the model where Max put it, now upright -------

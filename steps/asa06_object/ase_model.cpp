@@ -1,6 +1,7 @@
 #include "ase_model.h"
 
 #include <cstdint>
+#include <utility>
 
 namespace ase {
 
@@ -13,6 +14,7 @@ void AseModel::Create(const std::string& path) {
 
     std::vector<RenderVertex> vertices;
     glm::vec3 boxMin(1e30f), boxMax(-1e30f);
+    vertices.reserve(mesh_.vertices.size());
     for (const AseVertex& v : mesh_.vertices) {
         glm::vec3 p(v.x, v.y, v.z);  // already Y up: the parser swapped y and z
         vertices.push_back({p});
@@ -20,9 +22,10 @@ void AseModel::Create(const std::string& path) {
         boxMax = glm::max(boxMax, p);
     }
     std::vector<std::uint32_t> indices;
+    indices.reserve(3 * mesh_.faces.size());
     for (const AseFace& f : mesh_.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
-    gpuMesh_.Upload(vertices, indices);
-    if (!vertices.empty()) {
+    gpuMesh_.Upload(std::move(vertices), std::move(indices));
+    if (!mesh_.vertices.empty()) {
         boundsMin_ = boxMin;
         boundsMax_ = boxMax;
     }

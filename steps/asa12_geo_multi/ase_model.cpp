@@ -1,6 +1,7 @@
 #include "ase_model.h"
 
 #include <cstdint>
+#include <utility>
 #include <cstdio>
 #include <iterator>
 
@@ -38,6 +39,7 @@ void AseModel::Create(const std::string& path) {
     colors_.clear();
     for (const AseMesh& mesh : file_.geometries) {
         std::vector<RenderVertex> vertices;
+        vertices.reserve(mesh.vertices.size());
         for (const AseVertex& v : mesh.vertices) {
             glm::vec3 p(v.x, v.y, v.z);  // already Y up: the parser swapped y and z
             vertices.push_back({p});
@@ -45,8 +47,9 @@ void AseModel::Create(const std::string& path) {
             boxMax = glm::max(boxMax, p);
         }
         std::vector<std::uint32_t> indices;
+        indices.reserve(3 * mesh.faces.size());
         for (const AseFace& f : mesh.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
-        gpuMeshes_.emplace_back().Upload(vertices, indices);
+        gpuMeshes_.emplace_back().Upload(std::move(vertices), std::move(indices));
         colors_.push_back(mesh.hasWireColor ? glm::vec3(mesh.wireColor[0], mesh.wireColor[1], mesh.wireColor[2])
                                             : kPartColors[colors_.size() % std::size(kPartColors)]);
     }

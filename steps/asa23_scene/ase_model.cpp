@@ -101,9 +101,11 @@ void AseModel::Create(const std::string& path) {
     for (const AseMesh& mesh : file_.geometries) {
         std::vector<RenderVertex> vertices;
         std::vector<std::uint32_t> indices;
+        indices.reserve(3 * mesh.faces.size());
         if (!mesh.tfaces.empty()) {
             splitVertices += BuildTexturedArrays(mesh, vertices, indices);
         } else {
+            vertices.reserve(mesh.vertices.size());
             for (const AseVertex& v : mesh.vertices) vertices.push_back({glm::vec3(v.x, v.y, v.z)});
             for (const AseFace& f : mesh.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
         }
@@ -113,7 +115,7 @@ void AseModel::Create(const std::string& path) {
             boxMin = glm::min(boxMin, p);
             boxMax = glm::max(boxMax, p);
         }
-        gpuMeshes_.emplace_back().Upload(vertices, indices);
+        gpuMeshes_.emplace_back().Upload(std::move(vertices), std::move(indices));
 
         // The colour: the material's diffuse (its first submaterial's), else Max's object colour.
         glm::vec3 color = kPartColors[colors_.size() % std::size(kPartColors)];

@@ -92,13 +92,19 @@ std::vector<Texture> LoadTextures(const AseFile& file, const std::string& path) 
 // camera sees all of it: each mesh's local box, posed at 16 times of the scene.
 void GrowBoxOverPoses(const AseFile& file, Animator& animator, glm::vec3& boxMin, glm::vec3& boxMax) {
     const AseScene& scene = file.scene;
+    std::vector<std::pair<glm::vec3, glm::vec3>> localBoxes;  // each mesh's, found once
+    for (const AseMesh& mesh : file.geometries) {
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const AseVertex& v : mesh.vertices) lo = glm::min(lo, glm::vec3(v.x, v.y, v.z)), hi = glm::max(hi, glm::vec3(v.x, v.y, v.z));
+        localBoxes.emplace_back(lo, hi);
+    }
     for (int i = 0; i <= 16; ++i) {
         double frame = scene.firstFrame + (double(scene.lastFrame) - scene.firstFrame) * i / 16.0;
         animator.Evaluate(file, scene.Times().TickAtFrame(frame));
-        for (const AseMesh& mesh : file.geometries) {
+        for (size_t m = 0; m < file.geometries.size(); ++m) {
+            const AseMesh& mesh = file.geometries[m];
             if (mesh.vertices.empty()) continue;
-            glm::vec3 lo(1e30f), hi(-1e30f);
-            for (const AseVertex& v : mesh.vertices) lo = glm::min(lo, glm::vec3(v.x, v.y, v.z)), hi = glm::max(hi, glm::vec3(v.x, v.y, v.z));
+            const auto& [lo, hi] = localBoxes[m];
             for (int corner = 0; corner < 8; ++corner) {
                 glm::vec3 c(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
                 glm::vec3 p(animator.Worlds()[size_t(mesh.node)] * glm::vec4(c, 1.0f));
@@ -128,9 +134,11 @@ void AseModel::Create(const std::string& path) {
     for (const AseMesh& mesh : file_.geometries) {
         std::vector<RenderVertex> vertices;
         std::vector<std::uint32_t> indices;
+        indices.reserve(3 * mesh.faces.size());
         if (!mesh.tfaces.empty()) {
             splitVertices += BuildTexturedArrays(mesh, vertices, indices);
         } else {
+            vertices.reserve(mesh.vertices.size());
             for (const AseVertex& v : mesh.vertices) vertices.push_back({glm::vec3(v.x, v.y, v.z)});
             for (const AseFace& f : mesh.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
         }
@@ -140,7 +148,7 @@ void AseModel::Create(const std::string& path) {
             boxMin = glm::min(boxMin, p);
             boxMax = glm::max(boxMax, p);
         }
-        gpuMeshes_.emplace_back().Upload(vertices, indices);
+        gpuMeshes_.emplace_back().Upload(std::move(vertices), std::move(indices));
 
         // The colour: the material's diffuse (its first submaterial's), else Max's object colour.
         glm::vec3 color = kPartColors[colors_.size() % std::size(kPartColors)];

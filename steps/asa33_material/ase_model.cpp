@@ -68,13 +68,19 @@ size_t BuildTexturedArrays(const AseMesh& mesh, std::vector<RenderVertex>& verti
 // camera sees all of it: each mesh's local box, posed at 16 times of the scene.
 void GrowBoxOverPoses(const AseFile& file, Animator& animator, glm::vec3& boxMin, glm::vec3& boxMax) {
     const AseScene& scene = file.scene;
+    std::vector<std::pair<glm::vec3, glm::vec3>> localBoxes;  // each mesh's, found once
+    for (const AseMesh& mesh : file.geometries) {
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const AseVertex& v : mesh.vertices) lo = glm::min(lo, glm::vec3(v.x, v.y, v.z)), hi = glm::max(hi, glm::vec3(v.x, v.y, v.z));
+        localBoxes.emplace_back(lo, hi);
+    }
     for (int i = 0; i <= 16; ++i) {
         double frame = scene.firstFrame + (double(scene.lastFrame) - scene.firstFrame) * i / 16.0;
         animator.Evaluate(file, scene.Times().TickAtFrame(frame));
-        for (const AseMesh& mesh : file.geometries) {
+        for (size_t m = 0; m < file.geometries.size(); ++m) {
+            const AseMesh& mesh = file.geometries[m];
             if (mesh.vertices.empty()) continue;
-            glm::vec3 lo(1e30f), hi(-1e30f);
-            for (const AseVertex& v : mesh.vertices) lo = glm::min(lo, glm::vec3(v.x, v.y, v.z)), hi = glm::max(hi, glm::vec3(v.x, v.y, v.z));
+            const auto& [lo, hi] = localBoxes[m];
             for (int corner = 0; corner < 8; ++corner) {
                 glm::vec3 c(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
                 glm::vec3 p(animator.Worlds()[size_t(mesh.node)] * glm::vec4(c, 1.0f));
@@ -106,11 +112,13 @@ void AseModel::CreateFrom(AseFile file, const std::string& path) {
     for (const AseMesh& mesh : file_.geometries) {
         std::vector<RenderVertex> vertices;
         std::vector<std::uint32_t> indices;
+        indices.reserve(3 * mesh.faces.size());
         if (!mesh.cfaces.empty()) {
             BuildCornerArrays(mesh, vertices, indices);  // asa33: with vertex colours
         } else if (!mesh.tfaces.empty()) {
             splitVertices += BuildTexturedArrays(mesh, vertices, indices);
         } else {
+            vertices.reserve(mesh.vertices.size());
             for (const AseVertex& v : mesh.vertices) vertices.push_back({glm::vec3(v.x, v.y, v.z)});
             for (const AseFace& f : mesh.faces) indices.insert(indices.end(), {std::uint32_t(f.a), std::uint32_t(f.b), std::uint32_t(f.c)});
         }
@@ -127,7 +135,7 @@ void AseModel::CreateFrom(AseFile file, const std::string& path) {
         if (mesh.hasWireColor) color = glm::vec3(mesh.wireColor[0], mesh.wireColor[1], mesh.wireColor[2]);
         colors_.push_back(color);
         materials_.GroupFaces(file_, mesh, indices, color);
-        gpuMeshes_.emplace_back().Upload(vertices, indices);
+        gpuMeshes_.emplace_back().Upload(std::move(vertices), std::move(indices));
     }
     if (splitVertices > 0)
         std::printf("%zu texture vertices were used with more than one position: split into vertices of their own\n",
