@@ -5,8 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <map>
-#include <tuple>
 
 namespace ase {
 
@@ -49,11 +47,17 @@ std::vector<glm::vec3> SmoothingNormals(const AseMesh& mesh) {
     std::size_t count = mesh.faces.size();
     std::vector<glm::vec3> faceNormals(count);
     for (std::size_t i = 0; i < count; ++i) faceNormals[i] = FaceNormal(mesh, i);
-    // The faces around each vertex, with their angle there.
-    std::vector<std::vector<std::pair<std::size_t, float>>> around(mesh.vertices.size());
+    // The faces around each vertex, with their angle there: one array of every corner, sorted
+    // by vertex (vertex v's are around[first[v]] to around[first[v + 1]]), in face order.
+    std::vector<std::size_t> first(mesh.vertices.size() + 1, 0);
+    for (const AseFace& f : mesh.faces)
+        for (int v : Corners(f)) ++first[std::size_t(v) + 1];
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) first[v + 1] += first[v];
+    std::vector<std::pair<std::size_t, float>> around(count * 3);
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
     for (std::size_t i = 0; i < count; ++i) {
         std::array<int, 3> c = Corners(mesh.faces[i]);
-        for (int k = 0; k < 3; ++k) around[std::size_t(c[std::size_t(k)])].push_back({i, CornerAngle(mesh, i, k)});
+        for (int k = 0; k < 3; ++k) around[next[std::size_t(c[std::size_t(k)])]++] = {i, CornerAngle(mesh, i, k)};
     }
     std::vector<glm::vec3> normals(count * 3);
     for (std::size_t i = 0; i < count; ++i) {
@@ -62,8 +66,9 @@ std::vector<glm::vec3> SmoothingNormals(const AseMesh& mesh) {
         for (int k = 0; k < 3; ++k) {
             glm::vec3 sum(0.0f);
             if (groups != 0) {
-                for (auto [j, angle] : around[std::size_t(c[std::size_t(k)])])
-                    if (mesh.faceSmoothing[j] & groups) sum += angle * faceNormals[j];
+                std::size_t v = std::size_t(c[std::size_t(k)]);
+                for (std::size_t a = first[v]; a < first[v + 1]; ++a)
+                    if (mesh.faceSmoothing[around[a].first] & groups) sum += around[a].second * faceNormals[around[a].first];
             }
             float length = glm::length(sum);
             normals[i * 3 + std::size_t(k)] = length > 1e-12f ? sum / length : faceNormals[i];
@@ -106,8 +111,20 @@ NormalAgreement CompareNormals(const AseMesh& mesh, const glm::mat3& toFileSpace
 
 void BuildLitArrays(const AseMesh& mesh, const std::vector<glm::vec3>& normals, std::vector<RenderVertex>& vertices,
                     std::vector<std::uint32_t>& indices) {
-    using Key = std::tuple<int, int, int, std::uint32_t, std::uint32_t, std::uint32_t>;
-    std::map<Key, std::uint32_t> made;
+    // A corner's render vertex is one for its position, texture vertex, colour and normal (its
+    // bits): the render vertices made so far are chained by position (head: the latest one at
+    // each vertex, then `next`), so a corner looks only at those of its own position.
+    constexpr std::uint32_t kNone = 0xffffffffu;
+    struct Made {
+        int t, c;
+        std::uint32_t normal[3];
+        std::uint32_t next;  // the one made before it at the same position, or kNone
+    };
+    std::vector<std::uint32_t> head(mesh.vertices.size(), kNone);
+    std::vector<Made> made;
+    made.reserve(mesh.vertices.size());
+    vertices.reserve(vertices.size() + mesh.vertices.size());
+    const std::uint32_t base = std::uint32_t(vertices.size());
     auto bits = [](float f) {
         std::uint32_t b;
         std::memcpy(&b, &f, sizeof b);
@@ -120,9 +137,16 @@ void BuildLitArrays(const AseMesh& mesh, const std::vector<glm::vec3>& normals, 
         std::array<int, 3> c = colored ? Corners(mesh.cfaces[i]) : std::array<int, 3>{-1, -1, -1};
         for (std::size_t k = 0; k < 3; ++k) {
             glm::vec3 n = normals[i * 3 + k];
-            auto [it, added] = made.try_emplace(Key{p[k], t[k], c[k], bits(n.x), bits(n.y), bits(n.z)},
-                                                std::uint32_t(vertices.size()));
-            if (added) {
+            const std::uint32_t nb[3] = {bits(n.x), bits(n.y), bits(n.z)};
+            std::uint32_t& first = head[std::size_t(p[k])];
+            std::uint32_t found = first;
+            while (found != kNone && !(made[found].t == t[k] && made[found].c == c[k] &&
+                                       std::memcmp(made[found].normal, nb, sizeof nb) == 0))
+                found = made[found].next;
+            if (found == kNone) {
+                found = std::uint32_t(made.size());
+                made.push_back({t[k], c[k], {nb[0], nb[1], nb[2]}, first});
+                first = found;
                 RenderVertex r{Position(mesh, p[k])};
                 if (t[k] >= 0) r.uv = glm::vec2(mesh.tvertices[std::size_t(t[k])].u, mesh.tvertices[std::size_t(t[k])].v);
                 if (c[k] >= 0) {
@@ -132,7 +156,7 @@ void BuildLitArrays(const AseMesh& mesh, const std::vector<glm::vec3>& normals, 
                 r.normal = n;
                 vertices.push_back(r);
             }
-            indices.push_back(it->second);
+            indices.push_back(base + found);
         }
     }
 }
