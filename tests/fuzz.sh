@@ -5,7 +5,8 @@
 #   tests/fuzz.sh --replay [STEP] [SECONDS]   CI: every seed and saved finding once, then
 #                                             SECONDS (default 1) of fuzzing a target
 #
-# Kinds: reader (every step), mesh (asa03 on), anim (asa25 on), binary (asa31 on).
+# Kinds: reader (every step), mesh (asa03 on), create (asa06 on), anim (asa25 on),
+# binary (asa31 on).
 # STEP: a step's name or its start (asa26, asa2), "all" or nothing for every step.
 # The seeds are made at run time in build-fuzz/fuzz/seeds/ (never committed: some
 # are other people's files): models/*.ASE, tests/malformed/*.ASE and the files under
@@ -33,12 +34,13 @@ mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz.sh: no clang++: run .ci/install-deps" >&2; exit 1; }
 cmake --preset fuzz > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 
-# The targets of the steps asked for, in step order, kinds reader, mesh, anim.
+# The targets of the steps asked for, in step order, kinds reader, mesh, create, anim, binary.
 targets=()
 for dir in $(ls -d steps/"$step"*/ 2> /dev/null | sort); do
   name=$(basename "$dir") number=$((10#${name:3:2}))
   targets+=("fuzz_reader_$name")
   [ $number -ge 3 ] && targets+=("fuzz_mesh_$name")
+  [ $number -ge 6 ] && targets+=("fuzz_create_$name")
   [ $number -ge 25 ] && targets+=("fuzz_anim_$name")
   [ $number -ge 31 ] && targets+=("fuzz_binary_$name")
 done

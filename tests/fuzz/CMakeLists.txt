@@ -5,6 +5,7 @@
 #   fuzz_mesh_STEP    asa03 on     LoadAseMesh (asa03-asa06) or LoadAseFile (asa11 on)
 #   fuzz_anim_STEP    asa25 on     LoadAseFile, then Animator::Evaluate at several ticks
 #   fuzz_binary_STEP  asa31 on     LoadBinaryFile; a text input: written as binary, read back
+#   fuzz_create_STEP  asa06 on     CreateModel: textures, render arrays, camera box, FrameMove
 # tests/fuzz.sh runs them; docs/fuzzing.md says how and what they found.
 set(ASE_FUZZ_TARGETS "" CACHE INTERNAL "")
 function(add_fuzz_target kind step number)
@@ -13,6 +14,7 @@ function(add_fuzz_target kind step number)
   target_compile_definitions(${name} PRIVATE ASE_STEP_NUMBER=${number})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${step}_lesson)
+  target_compile_definitions(${name} PRIVATE ASE_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set(ASE_FUZZ_TARGETS ${ASE_FUZZ_TARGETS} ${name} CACHE INTERNAL "")
 endfunction()
@@ -22,6 +24,9 @@ foreach(step IN LISTS ASE_STEPS)
   add_fuzz_target(reader ${step} ${number})
   if(number GREATER_EQUAL 3)
     add_fuzz_target(mesh ${step} ${number})
+  endif()
+  if(number GREATER_EQUAL 6)
+    add_fuzz_target(create ${step} ${number})
   endif()
   if(number GREATER_EQUAL 25)
     add_fuzz_target(anim ${step} ${number})
