@@ -70,6 +70,9 @@ void LineReader::Fail(const std::string& what) const { throw InputError(path_, l
 namespace {
 bool IsBlank(char c) { return c == ' ' || c == '\t'; }
 bool IsSeparator(char c) { return IsBlank(c) || c == ':'; }
+// Keys are ASCII: fold a-z to A-Z, as _strnicmp does in the C locale (std::toupper asks the
+// locale for every byte, a call the parser made for every character of every key it tested).
+char UpperAscii(char c) { return c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c; }
 
 std::string Shorten(std::string_view text) {
     return text.size() <= 40 ? std::string(text) : std::string(text.substr(0, 40)) + "...";
@@ -86,7 +89,7 @@ bool KeyIs(std::string_view line, std::string_view key) {
     std::string_view first = KeyOf(line);
     if (first.size() != key.size()) return false;
     for (size_t i = 0; i < key.size(); ++i)
-        if (std::toupper((unsigned char)first[i]) != std::toupper((unsigned char)key[i])) return false;
+        if (UpperAscii(first[i]) != UpperAscii(key[i])) return false;
     return true;
 }
 
