@@ -12,9 +12,17 @@ constexpr float kHomePitch = 30.0f;  // looking slightly down
 constexpr float kFieldOfView = 45.0f;
 }  // namespace
 
+// The largest box side the camera frames: its distance and far plane (a few times this)
+// stay inside the float range. A file can hold any float, and a posed box can overflow.
+constexpr double kLargestRadius = 1e36;
+
 void OrbitCamera::Frame(const glm::vec3& boxMin, const glm::vec3& boxMax) {
-    homeTarget_ = (boxMin + boxMax) * 0.5f;
-    radius_ = std::max(glm::length(boxMax - boxMin) * 0.5f, 1e-3f);
+    // In double: a box from -3e38 to 3e38 is finite, its size and centre in float are not.
+    auto bounded = [](float v) { return std::isnan(v) ? 0.0 : std::clamp(double(v), -kLargestRadius, kLargestRadius); };
+    glm::dvec3 lo(bounded(boxMin.x), bounded(boxMin.y), bounded(boxMin.z));
+    glm::dvec3 hi(bounded(boxMax.x), bounded(boxMax.y), bounded(boxMax.z));
+    homeTarget_ = glm::vec3((lo + hi) * 0.5);
+    radius_ = float(std::clamp(glm::length(hi - lo) * 0.5, 1e-3, kLargestRadius));
     Reset();
 }
 
@@ -49,14 +57,17 @@ glm::vec3 OrbitCamera::Eye() const {
     return target_ + offset * distance_;
 }
 
+// Both in double, then to float: normalising an eye-to-target vector longer than about 1e19
+// squares it beyond the float range (the matrices themselves stay inside it).
 glm::mat4 OrbitCamera::View() const {
-    return glm::lookAtLH(Eye(), target_, glm::vec3(0, 1, 0));
+    return glm::mat4(glm::lookAtLH(glm::dvec3(Eye()), glm::dvec3(target_), glm::dvec3(0, 1, 0)));
 }
 
 glm::mat4 OrbitCamera::Projection(float aspect) const {
-    float nearPlane = std::max(distance_ - radius_ * 4.0f, distance_ * 0.01f);
-    float farPlane = distance_ + radius_ * 4.0f;
-    return glm::perspectiveLH_NO(glm::radians(kFieldOfView), aspect, nearPlane, farPlane);
+    double distance = distance_, radius = radius_;
+    double nearPlane = std::max(distance - radius * 4.0, distance * 0.01);
+    double farPlane = distance + radius * 4.0;
+    return glm::mat4(glm::perspectiveLH_NO(glm::radians(double(kFieldOfView)), double(aspect), nearPlane, farPlane));
 }
 
 }  // namespace ase

@@ -21,6 +21,9 @@ add_executable(unit_image unit/image_test.cpp)
 target_link_libraries(unit_image PRIVATE ase_common_viewer GTest::gtest_main)
 target_compile_definitions(unit_image PRIVATE ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_image TEST_PREFIX "unit.image." DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST)
+add_executable(unit_camera unit/camera_test.cpp)
+target_link_libraries(unit_camera PRIVATE ase_common_viewer GTest::gtest_main)
+gtest_discover_tests(unit_camera TEST_PREFIX "unit.camera." DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST)
 
 # The corpus of real exports by other people (docs/corpus.md), read in place, never
 # copied into the project. ASE_CORPUS_DIR, the environment variable at configure

@@ -3,13 +3,15 @@
 // textures looked for and decoded (the input sits in a folder of its own with the models'
 // bitmaps, so a *BITMAP can find one), the render arrays built (asa13's texture split,
 // asa33's sub-material ranges, asa34's normals; GpuMesh::Upload asserts that every index is
-// inside its vertices) and the camera's box. Then FrameMove at a few times, and asa32 on a
-// crowd of the model. No GL context is needed: a mesh goes to the GPU at its first draw.
+// inside its vertices) and the camera's box, framed by the viewer's camera. Then FrameMove
+// at a few times, and asa32 on a crowd of the model. No GL context is needed: a mesh goes
+// to the GPU at its first draw.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "common/camera.h"
 #include "fuzz_common.h"
 #include "model.h"
 #if ASE_STEP_NUMBER >= 32
@@ -35,13 +37,15 @@ const std::string& InputPath() {
     return path;
 }
 
-bool Finite(const glm::vec3& v) { return fuzz::Finite(v.x) && fuzz::Finite(v.y) && fuzz::Finite(v.z); }
-
-// The box the camera frames: finite, and not turned inside out.
+// The box the camera frames: not turned inside out (so no NaN), and the camera framed on it
+// has finite matrices. The box may be infinite: finite vertices far out, posed by a turn,
+// can overflow the float range (found by this target: the camera's matrices were NaN then).
 void CheckBounds(const ase::IModel& model) {
     glm::vec3 lo = model.BoundsMin(), hi = model.BoundsMax();
-    FUZZ_CHECK(Finite(lo) && Finite(hi));
     FUZZ_CHECK(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z);
+    ase::OrbitCamera camera;
+    camera.Frame(lo, hi);
+    FUZZ_CHECK(fuzz::FiniteMatrix(camera.View()) && fuzz::FiniteMatrix(camera.Projection(4.0f / 3.0f)));
 }
 
 void Exercise(ase::IModel& model) {
