@@ -50,8 +50,9 @@ void CheckBounds(const ase::IModel& model) {
 
 void Exercise(ase::IModel& model) {
     CheckBounds(model);
+    const glm::vec3 lo = model.BoundsMin(), hi = model.BoundsMax();
     for (double seconds : {0.0, 0.5, 1e9, -3.0}) model.FrameMove(seconds);
-    CheckBounds(model);  // the box is the load's; time does not move it
+    FUZZ_CHECK(model.BoundsMin() == lo && model.BoundsMax() == hi);  // the box is the load's: time does not move it
     model.Destroy();
 }
 
