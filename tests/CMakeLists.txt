@@ -187,7 +187,8 @@ endforeach()
 add_executable(bench_animation bench_animation.cpp)
 target_link_libraries(bench_animation PRIVATE ${newest}_lesson)
 # asa31's (section 3.1) text-path floor, the original's fgets + sscanf loop in C, the floor of
-# any loader (new memory written once), and asa32's (section 3.2) pose update of many instances (tests/bench_text.sh and tests/benchmark.sh).
+# any loader (new memory written once), and asa32's (section 3.2) pose update of many
+# instances (tests/bench_text.sh and tests/benchmark.sh).
 add_executable(bench_fgets bench_fgets.c)
 add_executable(bench_touch bench_touch.c)
 if(TARGET asa32_instance_lesson)

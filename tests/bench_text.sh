@@ -21,8 +21,9 @@ build=${1:-build}
 bin=$build/bin
 dir=$build/bench
 mkdir -p "$dir"
+n=500  # the grid's side: (n + 1)^2 vertices, 2 n^2 faces
 grid=$dir/grid500.ASE
-[ -f "$grid" ] || python3 tests/make_big_grid.py "$grid" 500
+[ -f "$grid" ] || python3 tests/make_big_grid.py "$grid" $n
 "$bin/asa31_binary" "$grid" --write "$dir/grid500.asb" > /dev/null
 runs=5
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
@@ -53,7 +54,6 @@ if [ -x "$bin/bench_fgets" ]; then row "fgets + sscanf (C)" "$bin/bench_fgets" "
 # The floor of the binary load on this machine: the bytes of the arrays it makes (the
 # model's, as many as the binary file holds, and the render arrays: a 44-byte vertex a
 # vertex, three 4-byte indices a face), as new memory written once (tests/bench_touch.c).
-n=500
 floor_bytes=$(( $(stat -c %s "$dir/grid500.asb") + (n + 1) * (n + 1) * 44 + 2 * n * n * 3 * 4 ))
 if [ -x "$bin/bench_touch" ]; then row "new memory, written once" "$bin/bench_touch" "$floor_bytes"; fi
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (b > 0 ? a / b : 0) }'; }
