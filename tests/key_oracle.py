@@ -3,6 +3,7 @@
 
     key_oracle.py STEP_EXE MODEL [MODEL...]
     key_oracle.py --self-test
+    key_oracle.py --write-mixed PATH
 
 Written from the text of the key-framed tracks' specification and from the ASE
 files alone, not from the steps' C++ code, so that two programs written from one
@@ -39,6 +40,7 @@ the tolerance. Exit 0 when all agree, 1 when any disagrees (or the step fails),
 """
 import bisect
 import math
+import os
 import re
 import subprocess
 import sys
@@ -743,16 +745,85 @@ def self_test():
            close(sample_value(sch, 50), [0.5, 0, 0]) and close(sample_value(sch, 300), [1, 0, 0])
            and close(sample_value(sch, 450), [1.5, 0, 0]) and close(sample_value(sch, 900), [2, 0, 0])
            and sample_value(sch, -1) is None)
+    # 7. The mixed file reads back with every channel of its kind, and parents resolved.
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "mixed.ASE")
+        with open(path, "w") as f:
+            f.write(mixed_file())
+        model = Model(path)
+        model.finish()
+    kinds = [sorted((w, ch.kind, len(ch.keys)) for w, ch in n.channels.items()) for n in model.nodes]
+    expect("the mixed file reads back: %s" % kinds, kinds[0] == [("pos", "sample", 4), ("rot", "tcb", 4),
+                                                                ("scale", "bezier", 2)]
+           and kinds[1] == [("pos", "tcb", 4), ("rot", "linear", 3), ("scale", "tcb", 3)]
+           and [n.parent for n in model.nodes] == [-1, 0, 1, 2] and model.nodes[3].rest["sign"] == -1.0)
     print("self-test: %s" % ("FAIL, %d checks" % len(failures) if failures else "PASS"))
     return 1 if failures else 0
+
+
+# A small file that mixes every kind of channel, sampled and key-framed, in one node and
+# across a hierarchy of four levels, with uneven keys, tension, continuity, bias and ease, a
+# scale along turned axes and a mirrored node: `--write-mixed PATH` writes it, to run a step on.
+MIXED_NODES = [
+    ("GEOMOBJECT", "Parent", "", (1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 10), [
+        ("*CONTROL_POS_TRACK", "*CONTROL_POS_SAMPLE", ["0 0 0 10", "160 2 0 10", "320 4 1 10", "1600 6 3 12"]),
+        ("*CONTROL_ROT_TCB", "*CONTROL_TCB_ROT_KEY", [
+            "0 0 0 1 0 0.2 0.3 -0.4 0 0.3", "800 0 1 0 0.6 -0.3 -0.2 0.5 0.2 0.1",
+            "2000 1 0 1 0.9 0 0 0 0.4 0.4", "3200 0 0 1 1.2 0 0 0 0 0"]),
+        ("*CONTROL_SCALE_BEZIER", "*CONTROL_BEZIER_SCALE_KEY", [
+            "400 1 1 1 0 0 0 0 0 0 0 0.001 0.0005 0 15", "2400 1.8 1.2 0.9 0 0 0 0 -0.0002 0 0.0003 0 0 0 15"])]),
+    ("HELPEROBJECT", "Child", "Parent", (1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 10), [
+        ("*CONTROL_POS_TCB", "*CONTROL_TCB_POS_KEY", [
+            "0 5 0 0 0.1 -0.5 0.2 0 0", "480 6 2 1 0 0 0 0.3 0.5", "2560 3 4 -2 0.5 0.5 -0.5 0 0.2",
+            "3200 5 5 5 0 0 0 0 0"]),
+        ("*CONTROL_ROT_LINEAR", "*CONTROL_ROT_KEY", ["0 1 0 0 0", "1600 0 0 1 0.8", "3200 0 1 1 -0.5"]),
+        ("*CONTROL_SCALE_TCB", "*CONTROL_TCB_SCALE_KEY", [
+            "0 1 1 1 0 0 0 0 0 0 0 0 0", "1600 2 1 0.5 0 0 1 0.4 0.2 -0.3 0.1 0.5 0.5", "3200 1 1 1 0 0 1 0.4 0 0 0 0 0"])]),
+    ("HELPEROBJECT", "Grandchild", "Child", (1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 15), [
+        ("*CONTROL_POS_LINEAR", "*CONTROL_POS_KEY", ["0 0 0 5", "3200 2 -2 5"]),
+        ("*CONTROL_ROT_TRACK", "*CONTROL_ROT_SAMPLE", ["800 1 0 0 0.2", "960 1 0 0 0.2", "1120 0 1 0 0.3"]),
+        ("*CONTROL_SCALE_LINEAR", "*CONTROL_SCALE_KEY", ["0 1 1 1 0 0 0 0", "3200 2 2 2 1 0 0 0.5"])]),
+    ("HELPEROBJECT", "Mirror", "Grandchild", (-1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 2, 15), [
+        ("*CONTROL_ROT_BEZIER", "*CONTROL_ROT_KEY", ["0 0 0 1 0", "3200 0 0 1 0.7"]),
+        ("*CONTROL_SCALE_TCB", "*CONTROL_TCB_SCALE_KEY", [
+            "0 1 1 1 0 0 0 0 0 0 0 0 0", "1600 1.5 1.5 1.5 0 0 0 0 0 0 0 0 0"])]),
+]
+
+
+def mixed_file():
+    out = ["*3DSMAX_ASCIIEXPORT\t200", "*SCENE {", "\t*SCENE_FIRSTFRAME 0", "\t*SCENE_LASTFRAME 20",
+           "\t*SCENE_FRAMESPEED 30", "\t*SCENE_TICKSPERFRAME 160", "}"]
+    for kind, name, parent, tm, channels in MIXED_NODES:
+        out += ["*%s {" % kind, '\t*NODE_NAME "%s"' % name] + (['\t*NODE_PARENT "%s"' % parent] if parent else [])
+        out += ["\t*NODE_TM {", '\t\t*NODE_NAME "%s"' % name]
+        out += ["\t\t*TM_ROW%d %g\t%g\t%g" % ((r,) + tuple(tm[3 * r:3 * r + 3])) for r in range(4)] + ["\t}"]
+        if kind == "GEOMOBJECT":
+            out += ["\t*MESH {", "\t\t*TIMEVALUE 0", "\t\t*MESH_NUMVERTEX 3", "\t\t*MESH_NUMFACES 1",
+                    "\t\t*MESH_VERTEX_LIST {", "\t\t\t*MESH_VERTEX 0\t-10 0 0", "\t\t\t*MESH_VERTEX 1\t10 0 0",
+                    "\t\t\t*MESH_VERTEX 2\t0 0 20", "\t\t}", "\t\t*MESH_FACE_LIST {",
+                    "\t\t\t*MESH_FACE 0: A: 0 B: 1 C: 2 AB: 1 BC: 1 CA: 1 *MESH_SMOOTHING 1 *MESH_MTLID 0",
+                    "\t\t}", "\t}"]
+        out += ["\t*TM_ANIMATION {", '\t\t*NODE_NAME "%s"' % name]
+        for block, line, keys in channels:
+            out += ["\t\t%s {" % block] + ["\t\t\t%s %s" % (line, k.replace(" ", "\t")) for k in keys] + ["\t\t}"]
+        out += ["\t}", "}"]
+    return "\n".join(out) + "\n"
 
 
 def main(argv):
     if argv[1:] == ["--self-test"]:
         return self_test()
+    if len(argv) >= 3 and not argv[1].startswith("-") and not os.access(argv[1], os.X_OK):
+        print("key_oracle.py: %s is not an executable" % argv[1], file=sys.stderr)
+        return 2
+    if len(argv) == 3 and argv[1] == "--write-mixed":
+        with open(argv[2], "w") as f:
+            f.write(mixed_file())
+        return 0
     if len(argv) < 3 or argv[1].startswith("-"):
         print(__doc__.split("\n\n")[1], file=sys.stderr)
-        print("usage: key_oracle.py STEP_EXE MODEL [MODEL...] | --self-test", file=sys.stderr)
+        print("usage: key_oracle.py STEP_EXE MODEL [MODEL...] | --self-test | --write-mixed PATH", file=sys.stderr)
         return 2
     ok = True
     for path in argv[2:]:
