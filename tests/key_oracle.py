@@ -32,6 +32,11 @@ How it computes (the docs' rules, asa22 to asa26, and the specification):
 - world = parent world * local, parents first; at the end the course's axes,
   S * W * S with S the swap of y and z (docs/conventions.md, docs/asa21_tm.md).
 
+The corpus's key-framed files (bear1704-KGCA_C-/.../Effect3d/1111.ASE and Job_change.ase)
+exercise only TCB with continuity -1 (straight segments) and Bezier channels; `--write-mixed
+PATH` writes a small file with every kind of channel (tension, bias, ease, uneven keys, scale
+axes, a mirrored node, sampled and key-framed channels in one node) to run a step on as well.
+
 Prints, per model, the largest error of the 3x3 part (absolute) and of the
 translation (divided by the model's size, the diagonal of the box around every
 *MESH_VERTEX and every node's position), and one line per node and tick beyond
