@@ -46,9 +46,20 @@ make_case() {
   esac
 }
 
-failures=0 count=0
+# A case may have several lines (cases.txt's header): the last one whose FROM is this step
+# or an earlier one is the case's, else its first.
+declare -A chosen=()
+names=()
 while read -r name expect from message; do
   case $name in ''|'#'*) continue ;; esac
+  if [ -z "${chosen[$name]+set}" ]; then names+=("$name"); chosen[$name]="$expect $from $message"
+  elif [ "$step_number" -ge "${from:3:2}" ]; then chosen[$name]="$expect $from $message"
+  fi
+done < "$here/cases.txt"
+
+failures=0 count=0
+for name in "${names[@]}"; do
+  read -r expect from message <<< "${chosen[$name]}"
   count=$((count + 1))
   path=$(make_case "$name")
   args=("$path")
@@ -99,7 +110,7 @@ while read -r name expect from message; do
     printf '  FAIL  %-32s %5d ms  %s\n' "$name" "$ms" "$verdict"
     failures=$((failures + 1))
   fi
-done < "$here/cases.txt"
+done
 
 echo "$step: $((count - failures)) of $count malformed-input cases pass"
 [ $failures -eq 0 ]
