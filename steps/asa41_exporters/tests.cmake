@@ -1,6 +1,28 @@
-# asa38_binary_read's own tests (included by tests/CMakeLists.txt, which explains
+# asa41_exporters' own tests (included by tests/CMakeLists.txt, which explains
 # STEP, PREVIOUS_STEP and the helpers; see tests/README.md).
 #
+# asa41 (section 4.1): files of other exporters. The real one: Blender 2.49's flashlight
+# (*MESH_NUMCFACES), which asa38 refuses, loads with its warning and draws.
+set(flashlight ${CORPUS}/unv-map-vega/models/mapobjects/vega/flashlight/flashlight.ase)
+add_snapshot(${STEP} flashlight ${flashlight})
+add_snapshot(${STEP} flashlight_vertex_colors ${flashlight} --flat --vertex-colors)
+ase_test(NAME ${STEP}.flashlight_warns_once
+         COMMAND bash -c "\"$1\" \"$2\" --load-only 2>&1 >/dev/null | grep -c 'warning: \\*MESH_NUMCFACES is read as' | grep -qx 1"
+                 warns-once $<TARGET_FILE:${STEP}> ${flashlight})
+# The hand-made cases of tests/malformed/ worth seeing: the flat plane (Blender 2.53's zero
+# *TM_ROW2) beside the pyramid, the colours counted by *MESH_NUMCFACES, the normals
+# Q3Map2 leaves out (from the smoothing groups).
+set(malformed ${TESTS_DIR}/malformed)
+add_snapshot(${STEP} flat_plane ${malformed}/node_tm_flat_plane.ASE)
+add_snapshot(${STEP} numcfaces_vertex_colors ${malformed}/cfaces_counted_by_numcfaces.ASE --flat --vertex-colors)
+add_snapshot(${STEP} normals_from_smoothing ${malformed}/normals_without_vertexnormals.ASE)
+# The oracle of asa25 on the flat plane: the repaired matrix times the local vertices
+# lands on the file's vertices (exit 0).
+ase_test(NAME ${STEP}.flat_plane_check COMMAND $<TARGET_FILE:${STEP}> ${malformed}/node_tm_flat_plane.ASE --check)
+add_printed(${STEP} flat_plane_tm ${malformed}/node_tm_flat_plane.ASE --print-tm)
+# The misspelt keys are read: 25 frames a second, 4800 ticks a frame.
+add_printed(${STEP} misspelt_scene ${malformed}/scene_key_misspelt.ASE --print-scene --frame 50)
+
 # The step draws asa36's pictures from the text.
 add_same_picture(${STEP} asa36_instance crowd25_time0.5 --instances 25 --time 0.5)
 # The written file is still the documented layout (asa37's check, from this step's writer).
