@@ -94,7 +94,7 @@ namespace {
 glm::mat4 Invertible(glm::mat4 tm) {
     for (int i = 0; i < 3; ++i) {
         glm::vec3 normal = glm::cross(glm::vec3(tm[(i + 1) % 3]), glm::vec3(tm[(i + 2) % 3]));
-        if (glm::length(glm::vec3(tm[i])) < 1e-6f && glm::length(normal) > 1e-12f)
+        if (glm::length(glm::vec3(tm[i])) < 1e-6f && glm::length(normal) > 1e-12f && std::isfinite(glm::length(normal)))
             tm[i] = glm::vec4(glm::normalize(normal), 0.0f);
     }
     if (std::abs(glm::determinant(tm)) < 1e-12f) return glm::translate(glm::mat4(1.0f), glm::vec3(tm[3]));

@@ -43,6 +43,7 @@ std::string AseParser::SceneKey(const std::string& line) {
     const char* nearest = nullptr;
     size_t best = 3, ties = 0;
     for (const char* known : kKnown) {
+        if (key.size() > std::string_view(known).size() + 2) continue;  // more than two letters longer (a line of megabytes)
         size_t distance = EditDistance(key, known);
         if (distance == 0) return line;
         if (distance < best) best = distance, nearest = known, ties = 0;
