@@ -16,8 +16,15 @@ bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 std::vector<std::string> ReadAll(ase::LineReader& reader) {
     std::vector<std::string> lines;
     std::string line;
+    int last = 0;
     while (reader.ReadLine(line)) {
+#if ASE_STEP_NUMBER >= 41
+        // asa41: the "}" of blocks an exporter left open, and the line that closes them, share its number.
+        FUZZ_CHECK(reader.Line() == last + 1 || (reader.Line() == last && !lines.empty() && lines.back() == "}"));
+#else
         FUZZ_CHECK(reader.Line() == int(lines.size()) + 1);
+#endif
+        last = reader.Line();
         FUZZ_CHECK(reader.Depth() >= 0);
         FUZZ_CHECK(line.empty() || (!IsBlank(line.front()) && !IsBlank(line.back())));
         FUZZ_CHECK(line.find('\n') == std::string::npos);
