@@ -148,6 +148,9 @@ foreach(step IN LISTS ASE_STEPS)
   if(number GREATER_EQUAL 36)
     list(APPEND unit_sources unit/instance_test.cpp)  # asa36 (section 3.6): instances of an original
   endif()
+  if(number GREATER_EQUAL 46)
+    list(APPEND unit_sources unit/file_camera_test.cpp)  # asa46: the file's cameras
+  endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")

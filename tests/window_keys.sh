@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# tests/window_keys.sh STEP_EXE IMAGE_COMPARE GOLDEN_BEFORE GOLDEN_AFTER KEY OUT_DIR
+# tests/window_keys.sh STEP_EXE IMAGE_COMPARE GOLDEN_BEFORE GOLDEN_AFTER KEY OUT_DIR [ARGS...]
 # The window answers the keyboard: the step runs in a real GLFW window on a virtual X
 # server (Xvfb), and xdotool types into it: P (a screenshot, STEP-1.png), then KEY, then
 # P again (STEP-2.png), then Esc. The first screenshot must be GOLDEN_BEFORE, the
-# second GOLDEN_AFTER (the key's effect), under the usual tolerance.
+# second GOLDEN_AFTER (the key's effect), under the usual tolerance. ARGS (a model, options)
+# go to the step.
 set -u
 exe=$(realpath "$1") compare=$(realpath "$2") before=$(realpath "$3") after=$(realpath "$4") key=$5 out=$6
+shift 6
 rm -rf "$out"
 mkdir -p "$out"
 for tool in xvfb-run xdotool; do
@@ -14,7 +16,7 @@ done
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"  # as in window_xvfb.sh: Mesa's GLX driver
 cd "$out"
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
-  "$1" --size 480x360 > log 2>&1 &
+  "$1" --size 480x360 "${@:3}" > log 2>&1 &
   pid=$!
   for i in $(seq 300); do  # the window, once it is mapped (slow under the sanitizers)
     window=$(xdotool search --onlyvisible --pid $pid 2> /dev/null | head -1)
@@ -27,7 +29,7 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   xdotool key --window $window Escape 2> /dev/null  # the window may be gone before xdotool is done
   for i in $(seq 50); do kill -0 $pid 2> /dev/null || break; sleep 0.1; done
   kill $pid 2> /dev/null && { echo "Esc did not close the window"; exit 1; }
-  wait $pid' _ "$exe" "$key"
+  wait $pid' _ "$exe" "$key" "$@"
 status=$?
 cat log 2> /dev/null
 [ $status -eq 0 ] || { echo "FAIL: the windowed run exited with $status"; exit 1; }
