@@ -64,8 +64,9 @@ void PrintCameras(const AseFile& file, double frame) {
                     node.track.Empty() && (c.target < 0 || file.nodes[size_t(c.target)].track.Empty()) ? "" : ", animated");
         const glm::mat4& world = worlds[size_t(c.node)];
         glm::vec3 eye(world[3]), forward = glm::normalize(-glm::vec3(world[1])), up = glm::normalize(glm::vec3(world[2]));
+        auto r = [](float v) { return double(std::round(v * 1e4f) / 1e4f) + 0.0; };  // no "-0.0000"
         std::printf("    frame %g: eye (%.2f, %.2f, %.2f), looking (%.4f, %.4f, %.4f), up (%.4f, %.4f, %.4f)\n", frame, eye.x,
-                    eye.y, eye.z, forward.x, forward.y, forward.z, up.x, up.y, up.z);
+                    eye.y, eye.z, r(forward.x), r(forward.y), r(forward.z), r(up.x), r(up.y), r(up.z));
         if (c.target < 0) continue;
         glm::vec3 toTarget = glm::vec3(worlds[size_t(c.target)][3]) - eye;
         double off = glm::degrees(std::acos(std::clamp(double(glm::dot(glm::normalize(toTarget), forward)), -1.0, 1.0)));
