@@ -151,6 +151,9 @@ foreach(step IN LISTS ASE_STEPS)
   if(number GREATER_EQUAL 41)
     list(APPEND unit_sources unit/exporters_test.cpp)  # asa41 (section 4.1): blocks an exporter left open
   endif()
+  if(number GREATER_EQUAL 46)
+    list(APPEND unit_sources unit/file_camera_test.cpp)  # asa46: the file's cameras
+  endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
