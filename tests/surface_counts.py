@@ -266,10 +266,17 @@ def vertex_rows(meshes, surfaces, s):
 
 
 def run(program, path, *args):
-    out = subprocess.run([program, path] + list(args), capture_output=True, text=True)
-    if out.returncode != 0:
-        raise RuntimeError('%s %s %s: exit %d: %s' % (program, path, ' '.join(args), out.returncode, out.stderr.strip()))
-    return out.stdout.splitlines()
+    """PROGRAM's exit status, stdout lines (split at line feeds only: a name may hold a CR), stderr."""
+    out = subprocess.run([program, path] + list(args), capture_output=True)
+    text = out.stdout.decode('latin-1')
+    return out.returncode, (text[:-1] if text.endswith('\n') else text).split('\n'), out.stderr.decode('latin-1')
+
+
+def lines_of(program, path, *args):
+    status, lines, errors = run(program, path, *args)
+    if status != 0:
+        raise RuntimeError('%s %s %s: exit %d: %s' % (program, path, ' '.join(args), status, errors.strip()))
+    return lines
 
 
 def check(program, path, tolerance=2e-3):
@@ -277,19 +284,19 @@ def check(program, path, tolerance=2e-3):
     try:
         meshes, surfaces = load(path)
     except Refused:
-        refused = subprocess.run([program, path, '--print-surfaces'], capture_output=True, text=True)
-        return [] if refused.returncode == 1 and ': error: ' in refused.stderr else ['%s: refused here, not by %s' % (path, program)]
-    listed = subprocess.run([program, path, '--print-surfaces'], capture_output=True, text=True)
-    if listed.returncode == 1 and ': error: ' in listed.stderr:
-        print('%s: not compared: %s refuses it: %s' % (path, program, listed.stderr.strip()))
+        status, _, errors = run(program, path, '--print-surfaces')
+        return [] if status == 1 and ': error: ' in errors else ['%s: refused here, not by %s' % (path, program)]
+    status, listed, errors = run(program, path, '--print-surfaces')
+    if status == 1 and ': error: ' in errors:
+        print('%s: not compared: %s refuses it: %s' % (path, program, errors.strip()))
         return None
-    printed = [' '.join(line.split()[:5]) for line in listed.stdout.splitlines()[1:-1]]
+    printed = [' '.join(line.split()[:5]) for line in listed[1:-1]]
     problems = ['%s: --print-surfaces %r, expected %r' % (path, a, b)
                 for a, b in zip(printed + [''] * len(surfaces), surface_lines(surfaces) + [''] * len(printed)) if a != b]
     # Every vertex of up to 12 surfaces spread over the file (all of them in a small file).
     step = max(1, len(surfaces) // 12)
     for s in range(0, len(surfaces), step):
-        rows = [[float(x) for x in line.split()] for line in run(program, path, '--print-vertices', str(s))[2:]]
+        rows = [[float(x) for x in line.split()] for line in lines_of(program, path, '--print-vertices', str(s))[2:]]
         expected = vertex_rows(meshes, surfaces, s)
         if len(rows) != len(expected):
             problems.append('%s: surface %d has %d vertices printed, expected %d' % (path, s, len(rows), len(expected)))
