@@ -2,7 +2,7 @@
 # STEP, PREVIOUS_STEP and the helpers; see tests/README.md).
 #
 # The lesson only prints: the pictures are asa38's (the default one) and asa35's. The two corpus
-# files whose normals hold -0 and +0 (now one vertex, no longer two) draw the same pixels.
+# files whose normals hold -0 and +0 (now one vertex, no longer two) still match asa35's goldens.
 add_same_picture(${STEP} asa38_binary_read default)
 add_same_picture(${STEP} asa36_instance crowd25_time0.5 --instances 25 --time 0.5)
 add_same_picture(${STEP} asa35_light turret_frame50 --frame 50 ${CORPUS}/BG_DX/data/model/Turret_Deploy.ASE)
