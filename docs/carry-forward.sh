@@ -15,7 +15,7 @@ from=$(basename "$(ls -d steps/"$1"*/ | head -1)")
 # New files (a shader, a lesson file) are part of the change too: git diff shows them
 # once they are marked as intended to be added (git add -N), which this does.
 git add --intent-to-add -- "steps/$from/"
-change=$(git diff --relative="steps/$from/" -- "steps/$from/" ":(exclude)steps/$from/README.md" ":(exclude)steps/$from/tests.cmake")
+change=$(git diff --relative="steps/$from/" -- "steps/$from/" ":(exclude)steps/$from/README.md" ":(exclude)steps/$from/README.ko.md" ":(exclude)steps/$from/tests.cmake")
 [ -n "$change" ] || { echo "no uncommitted change in steps/$from/ (README.md and tests.cmake are not carried)" >&2; exit 2; }
 status=0
 for dir in $(ls -d steps/asa*/ | sort); do

@@ -17,7 +17,7 @@ case $mode in write|--check) ;; *) echo "usage: $0 [--check]" >&2; exit 2 ;; esa
 
 # counts FROM TO: prints "FILES ADDED REMOVED" for diff -ruN FROM TO.
 counts() {
-  { diff -ruN --exclude=README.md --exclude=tests.cmake "steps/$1" "steps/$2" || [ $? -eq 1 ]; } | awk '
+  { diff -ruN --exclude=README.md --exclude=README.ko.md --exclude=tests.cmake "steps/$1" "steps/$2" || [ $? -eq 1 ]; } | awk '
     /^diff / { files++; header = 2; next }        # a file header: "diff", then "---" and "+++"
     header > 0 && /^(---|\+\+\+) / { header--; next }
     /^Binary files / { files++; next }

@@ -3,7 +3,7 @@
 # step before it (or against OTHER). Step names may be abbreviated to their number:
 #   bash docs/step-diff.sh asa05          # asa04_viewer_basic -> asa05_viewer_pyramid
 #   bash docs/step-diff.sh asa03 asa06    # several lessons at once
-# The step READMEs and tests.cmake files are left out: they are written for each step
+# The step READMEs (README.md, README.ko.md) and tests.cmake files are left out: they are written for each step
 # (what the lesson says to students, which tests the step has), not copied on.
 set -eu
 cd "$(dirname "$0")/../steps"
@@ -22,4 +22,4 @@ else
   [ "$from" != "$to" ] || { echo "$to is the first step" >&2; exit 2; }
 fi
 # (The sed drops the file times from the --- and +++ lines: only the code matters.)
-{ diff -ruN --exclude=README.md --exclude=tests.cmake "$from" "$to" || [ $? -eq 1 ]; } | sed -E 's/^(---|\+\+\+) ([^\t]*)\t.*/\1 \2/' 
+{ diff -ruN --exclude=README.md --exclude=README.ko.md --exclude=tests.cmake "$from" "$to" || [ $? -eq 1 ]; } | sed -E 's/^(---|\+\+\+) ([^\t]*)\t.*/\1 \2/' 

@@ -279,6 +279,22 @@ foreach(check shape names)
            COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages.py ${check} ${CMAKE_SOURCE_DIR} --self-test
                    --original=${ASE_ORIGINAL_TEXT})
 endforeach()
+# The Korean pages (README.ko.md, docs/ko/, steps/STEP/README.ko.md) beside the English:
+# the same headings, pictures, fenced blocks, quoted output and links to code
+# (harness.pages_ko, tests/pages_ko.py); their code names as for the English
+# (harness.pages_names_ko). The pages not translated yet: a page's path, or a step (or
+# the start of its name) for both its pages. pages_ko.py reads this list from this file,
+# and fails when a listed page is already translated, so the list cannot go stale.
+set(pages_ko_pending
+    docs/conventions.md docs/corpus.md docs/exporter.md docs/fuzzing.md docs/performance.md
+    docs/testing.md docs/web.md
+    asa11 asa12 asa13 asa21 asa22 asa23 asa24 asa25 asa26 asa3)
+ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
+ase_test(NAME harness.pages_ko_self_test
+         COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR} --self-test)
+ase_test(NAME harness.pages_names_ko
+         COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages.py names ${CMAKE_SOURCE_DIR} --lang ko
+                 --pending=${pages_pending} --original=${ASE_ORIGINAL_TEXT})
 ase_test(NAME harness.readme_commands_self_test
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages.py commands ${CMAKE_SOURCE_DIR} --self-test
                  --build-dir=${CMAKE_BINARY_DIR})

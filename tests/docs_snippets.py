@@ -38,7 +38,8 @@ import re
 import subprocess
 import sys
 
-FILES = ["README.md", "docs/*.md", "steps/*/README.md", "models/README.md", "tests/README.md"]
+FILES = ["README.md", "docs/*.md", "steps/*/README.md", "models/README.md", "tests/README.md",
+         "README.ko.md", "docs/ko/*.md", "steps/*/README.ko.md"]  # the Korean pages quote the same output
 BLOCK_MARK = re.compile(r"^\s*<!-- output(?:: (?P<cmd>.*?))? -->\s*$")
 INLINE_MARK = re.compile(r"`(?P<text>[^`]+)`\s*<!-- output-of: (?P<cmd>.*?) -->")
 

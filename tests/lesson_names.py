@@ -3,7 +3,7 @@
 
 For each line "STEP NAME" of tests/lesson_names.txt: no file under common/ holds NAME
 (as a whole word), no step folder before STEP holds it, and STEP's folder does. A step
-folder's README.md and tests.cmake are not code and are not read (as docs/step-diff.sh
+folder's README.md, README.ko.md and tests.cmake are not code and are not read (as docs/step-diff.sh
 leaves them out). --self-test runs the check on copies that break each rule once and
 fails unless every copy is caught."""
 import os
@@ -16,7 +16,7 @@ import tempfile
 def files_of(folder):
     for base, _, names in os.walk(folder):
         for name in names:
-            if name not in ("README.md", "tests.cmake"):
+            if name not in ("README.md", "README.ko.md", "tests.cmake"):
                 yield os.path.join(base, name)
 
 

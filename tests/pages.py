@@ -2,7 +2,7 @@
 """tests/pages.py - every step's teacher's page and student README hold to the six-part shape.
 
     pages.py shape    ROOT [--pending STEP,STEP] [--only STEP,STEP] [--self-test]
-    pages.py names    ROOT [--pending ...] [--only ...] [--original TEXT] [--self-test]
+    pages.py names    ROOT [--pending ...] [--only ...] [--original TEXT] [--lang en|ko] [--self-test]
     pages.py commands ROOT --build-dir DIR [--pending ...] [--only ...] [--timeout S] [--self-test]
 
 A step's pages are docs/STEP.md and steps/STEP/README.md. A STEP in a list may be its
@@ -46,7 +46,10 @@ names: every code name a page cites in backticks exists in the step's code, in t
   introduced as "the original's `name`" is the original's. Without the original's text
   that part is skipped (one line says so) and the rest is checked.
   A problem is printed as PAGE:LINE: `name` is not in STEP's code (and why).
-  --list prints every name found and where it was looked for.
+  --list prints every name found and where it was looked for. --lang ko checks the
+  Korean pages that exist (docs/ko/STEP.md, steps/STEP/README.ko.md) the same way: their
+  headings (KO_HEADINGS) stand for the English ones, a table column headed 원본 for
+  "original" and one headed 이 단계 or 포트 for "port", 원본 on a line for "original".
 
 commands: every line of the ```sh blocks under "## Type this" of steps/STEP/README.md
   runs, and exits 0, in a copy of the repository alone: the working tree's versions of
@@ -74,6 +77,10 @@ import sys
 import tempfile
 
 HEADINGS = ["What it is", "Type this", "You should see", "The code, in order", "The original", "Try it"]
+# The Korean pages (docs/ko/STEP.md, steps/STEP/README.ko.md; tests/pages_ko.py) have the
+# same six parts under these headings; `names --lang ko` reads them as the English ones.
+KO_HEADINGS = ["무엇을 배우나", "입력해 보기", "결과 확인", "코드, 순서대로", "원본 강좌", "해 보기"]
+KO_TO_EN = dict(zip(KO_HEADINGS, HEADINGS))
 ORIGINAL_SECTION = "The original"
 TYPE_THIS = "Type this"
 WALK = "The code, in order"
@@ -119,7 +126,9 @@ def selected(root, args):
     return [s for s in steps if s not in pending], pending, problems
 
 
-def pages_of(step):
+def pages_of(step, lang="en"):
+    if lang == "ko":
+        return [f"docs/ko/{step}.md", f"steps/{step}/README.ko.md"]
     return [f"docs/{step}.md", f"steps/{step}/README.md"]
 
 
@@ -525,6 +534,7 @@ def citations(root, rel, steps, step):
     found = []
     header = None
     for number, line, section, in_fence, _ in walk(read(root, rel)):
+        section = KO_TO_EN.get(section, section)
         if in_fence:
             header = None
             continue
@@ -542,11 +552,11 @@ def citations(root, rel, steps, step):
             others.append(steps[steps.index(step) - 1])  # the diff's removed lines are the step before's
         for column, text in row:
             heading = (header or {}).get(column, "") if column is not None else ""
-            if "original" in heading:
+            if "original" in heading or "원본" in heading:
                 base = "original"
-            elif "port" in heading or "this step" in heading:
+            elif "port" in heading or "this step" in heading or "이 단계" in heading or "포트" in heading:
                 base = "port"
-            elif section in (ORIGINAL_SECTION, HEADINGS[0]) or re.search(r"\boriginal", text, re.I):
+            elif section in (ORIGINAL_SECTION, HEADINGS[0]) or re.search(r"\boriginal|원본", text, re.I):
                 base = "either"  # the original's section, the lesson in its words, a line on the original
             else:
                 base = "port"
@@ -555,7 +565,7 @@ def citations(root, rel, steps, step):
                     continue
                 context = base
                 if re.match(r"\s*<!--\s*original\s*-->", after) or re.search(
-                        r"\boriginal(?:'s|’s)?(?:\s+[A-Za-z]+)?\s*$", before, re.I):
+                        r"(?:\boriginal(?:'s|’s)?(?:\s+[A-Za-z]+)?|원본의(?:\s+\S+)?)\s*$", before, re.I):
                     context = "original"
                 found.append(Citation(rel, number, span, context, others, section))
     return found
@@ -719,7 +729,7 @@ def check_names(root, args, out=print):
     count, problems, skipped_original = 0, list(failures), 0
     for step in steps:
         code = project.code(step)
-        for rel in pages_of(step):
+        for rel in pages_of(step, args.lang):
             if not os.path.isfile(os.path.join(root, rel)):
                 continue
             for c in citations(root, rel, project.steps, step):
@@ -1156,6 +1166,8 @@ def parse(argv, check):
     parser.add_argument("--build-dir", default="build", help="the project's build folder (commands)")
     parser.add_argument("--timeout", type=float, default=60, help="seconds a command may take (commands)")
     parser.add_argument("--list", action="store_true", help="names: print every name found, too")
+    parser.add_argument("--lang", default="en", choices=("en", "ko"),
+                        help="names: the English pages, or the Korean ones that exist (docs/ko/STEP.md, README.ko.md)")
     parser.add_argument("--self-test", action="store_true")
     args = parser.parse_args(argv)
     args.check = check

@@ -5,7 +5,10 @@
 // Each page of SITE_DIR/pages.txt is served on 127.0.0.1 and opened: it fails on a
 // console error (in the page or its live canvas), an uncaught exception, a failed
 // request, an image that does not load, or a link to a file of the site that is not
-// there. A lesson page's live canvas must draw its first frame. A screenshot of each
+// there. A lesson page's live canvas must draw its first frame. A page under ko/ is
+// lang="ko" and every other lang="en"; a page and its page in the other language
+// (NAME.html and ko/NAME.html) link to each other in the header (a.lang, the language
+// switch; the glossary, Korean only, has none). A screenshot of each
 // page (the first 2400 pixels; one screen of a repository file's page) goes to
 // SITE_DIR/screenshots/.
 import { createRequire } from "node:module";
@@ -57,7 +60,14 @@ try {
       links: [...document.querySelectorAll("a[href]")].map((a) => a.href),
       diff: document.getElementById("diff-data") ? document.querySelectorAll(".d2h-file-wrapper").length : -1,
       highlighted: document.querySelectorAll(".d2h-code-line-ctn .hljs-keyword, .d2h-code-line-ctn .hljs-comment").length,
+      lang: document.documentElement.lang,
+      switchTo: [...document.querySelectorAll("header.site a.lang")].map((a) => a.href),
     }));
+    const korean = name.startsWith("ko/");
+    if (found.lang !== (korean ? "ko" : "en")) problems.push(`the page is lang="${found.lang}", not "${korean ? "ko" : "en"}"`);
+    const other = korean ? name.slice(3) : "ko/" + name;
+    if (pages.includes(other) && !found.switchTo.includes(base + other)) problems.push("no language switch to " + other);
+    if (found.switchTo.length > 1) problems.push("more than one language switch");
     for (const img of found.images) if (!img.ok) problems.push("image does not load: " + img.src);
     if (found.diff === 0) problems.push("the code diff shows no file");
     if (found.diff > 0 && found.highlighted === 0) problems.push("the code diff has no syntax colour");
