@@ -187,7 +187,7 @@ function stepDiff(step, index) {
     if (r.status !== 0) throw new Error(`docs/step-diff.sh ${step}: ${r.stderr}`);
     // "--- asa04_viewer_basic/main.cpp" -> "--- a/main.cpp": the file names stay the same.
     const text = r.stdout.replace(/^(---|\+\+\+) asa\d+_\w+\//gm, (m, sign) => `${sign} ${sign === "---" ? "a" : "b"}/`)
-      .replace(/^diff -ruN (?:--exclude=\S+ )*(asa\d+_\w+)\/(\S+) (asa\d+_\w+)\/(\S+)$/gm, "diff -ruN a/$2 b/$4");
+      .replace(/^diff -ruN (?:'?--exclude=\S+?'? )*(asa\d+_\w+)\/(\S+) (asa\d+_\w+)\/(\S+)$/gm, "diff -ruN a/$2 b/$4");
     return { text, from: steps[index - 1] };
   }
   // The first step: its whole code, as a diff against nothing.
