@@ -5,10 +5,11 @@
 // Each page of SITE_DIR/pages.txt is served on 127.0.0.1 and opened: it fails on a
 // console error (in the page or its live canvas), an uncaught exception, a failed
 // request, an image that does not load, or a link to a file of the site that is not
-// there. A lesson page's live canvas must draw its first frame. A page under ko/ is
-// lang="ko" and every other lang="en"; a page and its page in the other language
-// (NAME.html and ko/NAME.html) link to each other in the header (a.lang, the language
-// switch; the glossary, Korean only, has none). A screenshot of each
+// there. A lesson page's live canvas must draw its first frame. A page under ko/ or
+// of a Korean README (….ko.md.html) is lang="ko", every other lang="en"; a page and
+// its page in the other language (NAME.html and ko/NAME.html, README.md.html and
+// README.ko.md.html) link to each other in the header (a.lang, the language switch;
+// the glossary, Korean only, has none). A screenshot of each
 // page (the first 2400 pixels; one screen of a repository file's page) goes to
 // SITE_DIR/screenshots/.
 import { createRequire } from "node:module";
@@ -63,9 +64,11 @@ try {
       lang: document.documentElement.lang,
       switchTo: [...document.querySelectorAll("header.site a.lang")].map((a) => a.href),
     }));
-    const korean = name.startsWith("ko/");
+    // Korean: the pages under ko/ and the Korean READMEs (repo/.../README.ko.md.html).
+    const korean = name.startsWith("ko/") || name.endsWith(".ko.md.html");
     if (found.lang !== (korean ? "ko" : "en")) problems.push(`the page is lang="${found.lang}", not "${korean ? "ko" : "en"}"`);
-    const other = korean ? name.slice(3) : "ko/" + name;
+    const other = name.startsWith("ko/") ? name.slice(3) : name.endsWith(".ko.md.html") ? name.replace(/\.ko\.md\.html$/, ".md.html")
+      : name.endsWith("README.md.html") ? name.replace(/\.md\.html$/, ".ko.md.html") : "ko/" + name;
     if (pages.includes(other) && !found.switchTo.includes(base + other)) problems.push("no language switch to " + other);
     if (found.switchTo.length > 1) problems.push("more than one language switch");
     for (const img of found.images) if (!img.ok) problems.push("image does not load: " + img.src);
