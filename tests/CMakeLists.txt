@@ -288,7 +288,7 @@ endforeach()
 set(pages_ko_pending
     docs/conventions.md docs/corpus.md docs/exporter.md docs/fuzzing.md docs/performance.md
     docs/testing.md docs/web.md
-    asa26 asa3)
+    asa3)
 ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
 ase_test(NAME harness.pages_ko_self_test
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR} --self-test)
