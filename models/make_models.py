@@ -178,6 +178,9 @@ class Animation:
     pos: List[Tuple[int, Vec3]] = field(default_factory=list)
     rot: List[Tuple[int, Vec3, float]] = field(default_factory=list)
     scale: List[Tuple[int, Vec3]] = field(default_factory=list)
+    # A key-framed controller ("Force Sample" off) in place of a channel's samples:
+    # {"pos" | "rot" | "scale": (block, [key lines])}, e.g. ("*CONTROL_POS_BEZIER", [...]).
+    keyed: Dict[str, Tuple[str, List[str]]] = field(default_factory=dict)
 
 
 @dataclass
@@ -370,17 +373,29 @@ def write_tm_animation(w: AseWriter, name: str, anim: Animation):
     controller has no keys is left out. Max separates the scale factors from
     the scale axis with a space, not a tab (in every corpus file).
     """
+    def keyed(channel):
+        block, lines = anim.keyed[channel]
+        with w.block(block):
+            for text in lines:
+                w.line(text)
+
     with w.block("*TM_ANIMATION"):
         w.line('*NODE_NAME "%s"' % name)
-        if anim.pos:
+        if "pos" in anim.keyed:
+            keyed("pos")
+        elif anim.pos:
             with w.block("*CONTROL_POS_TRACK"):
                 for tick, p in anim.pos:
                     w.line("*CONTROL_POS_SAMPLE %d\t%s" % (tick, f4s(p)))
-        if anim.rot:
+        if "rot" in anim.keyed:
+            keyed("rot")
+        elif anim.rot:
             with w.block("*CONTROL_ROT_TRACK"):
                 for tick, axis, angle in anim.rot:
                     w.line("*CONTROL_ROT_SAMPLE %d\t%s\t%s" % (tick, f4s(axis), f4(angle)))
-        if anim.scale:
+        if "scale" in anim.keyed:
+            keyed("scale")
+        elif anim.scale:
             with w.block("*CONTROL_SCALE_TRACK"):
                 for tick, s in anim.scale:
                     w.line("*CONTROL_SCALE_SAMPLE %d\t%s %s" % (tick, f4s(s), f4s((0, 0, 0, 0))))
@@ -1395,6 +1410,105 @@ def make_robot_arm():
     write_ase("asa00_robot_arm.ASE", materials, export_rig(nodes), ExportOptions())
 
 
+def make_keys():
+    """Five nodes moved by Max's key-framed controllers ("Force Sample" off), frames 0-100.
+
+    Max's axes, a row along X, every node at its first keys' values at frame 0 (its NODE_TM):
+      Linear  (x = -60) linear position keys (up, aside, back) and linear rotation keys
+              (90 deg about Z, then 90 about X): straight lines, corners at the keys
+      Bezier  (x = -20) a bounce of Bezier position keys (fast off the ground, flat at the
+              top: the tangents, in units a tick), Bezier scale keys with flat tangents;
+              its child Bezier_Ball sits on top and goes along
+      TCB     (x = 20)  TCB position keys round a loop at uneven ticks (tension, continuity,
+              bias and ease differ key by key), TCB rotation keys (turned 30 deg at frame 0,
+              then about Z, X and Y), TCB scale keys
+      Mixed   (x = 60)  a sampled rotation track (asa24) and Bezier position keys on one node
+    A rotation key, like a rotation sample, is the turn since the previous key.
+    """
+    tpf = TICKS_PER_FRAME
+    line_box, bezier_box, tcb_box, mixed_box, ball = range(5)
+    materials = [
+        default_material("Keys_Linear", (0.8510, 0.3255, 0.3098)),
+        default_material("Keys_Bezier", (0.2510, 0.6118, 0.8510)),
+        default_material("Keys_TCB", (0.4118, 0.7490, 0.3294)),
+        default_material("Keys_Mixed", (0.9490, 0.7490, 0.2510)),
+        default_material("Keys_Ball", (0.8000, 0.8000, 0.8000)),
+    ]
+
+    def transpose(m):
+        return tuple(tuple(m[j][i] for j in range(3)) for i in range(3))
+
+    def rot_keys(key_name, keys, tcb=None):
+        """Rotation keys from absolute rotations (rows): each written as the turn since the last."""
+        lines, previous = [], IDENTITY
+        for k, (frame, r) in enumerate(keys):
+            axis, angle = rotation_to_max_axis_angle(mat_mul(transpose(previous), r))
+            extra = "\t" + f4s(tcb[k]) if tcb else ""
+            lines.append("%s %d\t%s\t%s%s" % (key_name, frame * tpf, f4s(axis), f4(angle), extra))
+            previous = r
+        return lines
+
+    def vec_keys(key_name, keys, scale_axis=False):
+        """(frame, value, extra numbers) as key lines; a scale key's axis is written 0 0 0 0."""
+        axis = " " + f4s((0, 0, 0, 0)) if scale_axis else ""
+        return ["%s %d\t%s%s%s" % (key_name, frame * tpf, f4s(v), axis, "\t" + f4s(extra) if extra else "")
+                for frame, v, extra in keys]
+
+    def bezier(key_name, keys, scale_axis=False):
+        """(frame, value, in tangent, out tangent) with Max's flags (0) at the end."""
+        return [text + "\t0" for text in vec_keys(key_name, [(f, v, tuple(i) + tuple(o)) for f, v, i, o in keys],
+                                                        scale_axis)]
+
+    linear = Animation(keyed={
+        "pos": ("*CONTROL_POS_LINEAR", vec_keys("*CONTROL_POS_KEY", [
+            (0, (-60.0, 0.0, 0.0), ()), (30, (-60.0, 0.0, 40.0), ()), (60, (-45.0, 0.0, 20.0), ()),
+            (100, (-60.0, 0.0, 0.0), ())])),
+        "rot": ("*CONTROL_ROT_LINEAR", rot_keys("*CONTROL_ROT_KEY", [
+            (0, IDENTITY), (50, rotation((0, 0, 1), 90)),
+            (100, mat_mul(rotation((0, 0, 1), 90), rotation((1, 0, 0), 90)))]))})
+    up = 50.0 / (50 * tpf)  # the bounce's mean speed, units a tick
+    bounce = Animation(keyed={
+        "pos": ("*CONTROL_POS_BEZIER", bezier("*CONTROL_BEZIER_POS_KEY", [
+            (0, (-20.0, 0.0, 0.0), (0, 0, 0), (0, 0, 2 * up)),
+            (50, (-20.0, 0.0, 50.0), (0, 0, 0), (0, 0, 0)),
+            (100, (-20.0, 0.0, 0.0), (0, 0, 2 * up), (0, 0, 0))])),
+        "scale": ("*CONTROL_SCALE_BEZIER", bezier("*CONTROL_BEZIER_SCALE_KEY", [
+            (0, (1.0, 1.0, 1.0), (0, 0, 0), (0, 0, 0)),
+            (50, (1.6, 1.6, 0.6), (0, 0, 0), (0, 0, 0)),
+            (100, (1.0, 1.0, 1.0), (0, 0, 0), (0, 0, 0))], scale_axis=True))})
+    tcb_start = rotation((0, 0, 1), 30)
+    tcb = Animation(keyed={
+        # tension, continuity, bias, ease in, ease out
+        "pos": ("*CONTROL_POS_TCB", vec_keys("*CONTROL_TCB_POS_KEY", [
+            (0, (20.0, 0.0, 0.0), (0, 0, 0, 0, 0)), (20, (35.0, 0.0, 30.0), (0.5, 0, 0, 0, 0)),
+            (45, (20.0, 0.0, 55.0), (0, 0.5, 0, 0.5, 0.3)), (70, (5.0, 0.0, 30.0), (0, 0, 0.7, 0, 0)),
+            (100, (20.0, 0.0, 0.0), (0, -1, 0, 0, 0))])),
+        "rot": ("*CONTROL_ROT_TCB", rot_keys("*CONTROL_TCB_ROT_KEY", [
+            (0, tcb_start), (25, mat_mul(tcb_start, rotation((0, 0, 1), 60))),
+            (50, mat_mul(tcb_start, mat_mul(rotation((0, 0, 1), 60), rotation((1, 0, 0), 70)))),
+            (75, mat_mul(tcb_start, rotation((0, 1, 0), 50))), (100, tcb_start)],
+            tcb=[(0, 0, 0, 0, 0), (0, 0, 0, 0, 0), (0.3, 0, 0, 0, 0), (0, 0.3, 0.3, 0, 0), (0, 0, 0, 0.4, 0)])),
+        "scale": ("*CONTROL_SCALE_TCB", vec_keys("*CONTROL_TCB_SCALE_KEY", [
+            (0, (1.0, 1.0, 1.0), (0, 0, 0, 0, 0)), (40, (1.4, 1.4, 1.0), (0, 0, 0, 0, 0)),
+            (100, (1.0, 1.0, 1.0), (0, 0, 0, 0, 0))], scale_axis=True))})
+    mixed_start = rotation((0, 0, 1), 20)
+    mixed = Animation(
+        rot=sample_rotation(lambda frame: mat_mul(mixed_start, rotation((0, 0, 1), 3.6 * frame))),
+        keyed={"pos": ("*CONTROL_POS_BEZIER", bezier("*CONTROL_BEZIER_POS_KEY", [
+            (0, (60.0, 0.0, 0.0), (0, 0, 0), (0, 0, 0)), (50, (60.0, 0.0, 40.0), (0, 0, 0), (0, 0, 0)),
+            (100, (60.0, 0.0, 0.0), (0, 0, 0), (0, 0, 0))]))})
+    objects = [
+        GeomObject("Linear", max_box(10, 16, 24), position=(-60.0, 0.0, 0.0), material_ref=line_box, animation=linear),
+        GeomObject("Bezier", max_box(16, 16, 16), position=(-20.0, 0.0, 0.0), material_ref=bezier_box, animation=bounce),
+        GeomObject("Bezier_Ball", sphere(5, 12), position=(-20.0, 0.0, 21.0), parent="Bezier", material_ref=ball),
+        GeomObject("TCB", max_box(10, 16, 24), rotation=tcb_start, position=(20.0, 0.0, 0.0), material_ref=tcb_box,
+                   animation=tcb),
+        GeomObject("Mixed", max_box(24, 8, 16), rotation=mixed_start, position=(60.0, 0.0, 0.0),
+                   material_ref=mixed_box, animation=mixed),
+    ]
+    write_ase("asa00_keys.ASE", materials, objects, ExportOptions())
+
+
 def main():
     global OUT_DIR
     parser = argparse.ArgumentParser(description="Write the lesson models.")
@@ -1408,6 +1522,7 @@ def main():
     make_textured()
     make_robot_arm()
     make_submaterial()
+    make_keys()
 
 
 if __name__ == "__main__":

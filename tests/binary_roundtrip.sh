@@ -29,7 +29,9 @@ for file in "${files[@]}"; do
   name=$(basename "$file")
   asb="$out/$count-$name.asb"
   if ! "$exe" "$file" --write "$asb" > /dev/null 2> "$out/stderr"; then
-    if "$exe" "$file" --load-only > /dev/null 2>&1; then
+    if grep -q 'error: .*has key-framed tracks' "$out/stderr"; then
+      echo "  pass  $name (key-framed, refused by --write: asa42 on)"  # tests/write_refuses_keys.sh
+    elif "$exe" "$file" --load-only > /dev/null 2>&1; then
       echo "  FAIL  $name: loads as text but --write fails: $(head -1 "$out/stderr")"; failures=$((failures + 1))
     else
       echo "  pass  $name (refused by both: $(head -1 "$out/stderr" | sed 's/.*error: //'))"
