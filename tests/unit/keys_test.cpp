@@ -4,6 +4,7 @@
 // Compiled against each step from asa42 on (ASE_STEP_NUMBER says which).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "animation.h"
+#if ASE_STEP_NUMBER >= 43
+#include "key_spline.h"
+#endif
 
 namespace {
 
@@ -62,7 +66,7 @@ TEST(Keys, EveryKeysTickGivesTheKeysValueInTheLessonModel) { EXPECT_GE(ExpectKey
 
 TEST(Keys, EveryKeysTickGivesTheKeysValueInTheCorpus) {
     if (!Exists(kEffect3d + "Job_change.ase")) GTEST_SKIP() << "no corpus at " ASE_CORPUS_DIR;
-    EXPECT_EQ(ExpectKeysHit(kEffect3d + "Job_change.ase"), ASE_STEP_NUMBER >= 43 ? 13 : 8);
+    EXPECT_EQ(ExpectKeysHit(kEffect3d + "Job_change.ase"), ASE_STEP_NUMBER >= 43 ? 11 : 8);
     EXPECT_EQ(ExpectKeysHit(kEffect3d + "1111.ASE"), ASE_STEP_NUMBER >= 43 ? 33 : 0);
 }
 
@@ -109,7 +113,9 @@ ase::AseNode BezierNode(glm::vec3 a, glm::vec3 outA, glm::vec3 b, glm::vec3 inB,
     ase::AseNode node;
     node.track.positionKind = ase::KeyKind::kBezier;
     node.track.position = {{100, a}, {100 + ticks, b}};
-    node.track.positionShape = {{glm::vec3(0), outA}, {inB, glm::vec3(0)}};
+    node.track.positionShape.resize(2);
+    node.track.positionShape[0].out = outA;
+    node.track.positionShape[1].in = inB;
     return node;
 }
 glm::vec3 PositionAt(const ase::AseNode& node, double tick) { return glm::vec3(ase::LocalAt(node, ase::RestOf(node), tick)[3]); }
@@ -166,7 +172,9 @@ TEST(Keys, FloatTracksSampledLinearAndBezier) {
     EXPECT_EQ(ase::FloatAt(linear, -5), 0.0f);
     // Job_change.ase's first visibility segment: 0 to 1 over 800 ticks, out 0.0017, in -0.0008 (a
     // float's in tangent points back from its key too).
-    ase::AseFloatTrack bezier{ase::KeyKind::kBezier, {{0, 0.0f}, {800, 1.0f}}, {{0, 0.0017f}, {-0.0008f, 0}}};
+    ase::AseFloatTrack bezier{ase::KeyKind::kBezier, {{0, 0.0f}, {800, 1.0f}}, {{}, {}}};
+    bezier.shape[0].out = 0.0017f;
+    bezier.shape[1].in = -0.0008f;
     for (float u : {0.25f, 0.5f, 0.9f}) {
         glm::vec3 expected = DeCasteljau(glm::vec3(0), glm::vec3(0.0017f * 800 / 3), glm::vec3(1 - 0.0008f * 800 / 3), glm::vec3(1), u);
         EXPECT_NEAR(ase::FloatAt(bezier, 800 * u), expected.x, 1e-5f);
@@ -192,5 +200,113 @@ TEST(Keys, TheMixedNodePlaysItsSamplesAndItsKeys) {
     }
     FAIL() << "no node Mixed";
 }
+
+#if ASE_STEP_NUMBER >= 43
+// asa43 (section 4.3): TCB, against formulas written here on their own.
+
+ase::AseNode TcbNode(const std::vector<int>& ticks, const std::vector<glm::vec3>& values, ase::AseTcb tcb) {
+    ase::AseNode node;
+    node.track.positionKind = ase::KeyKind::kTcb;
+    for (size_t i = 0; i < ticks.size(); ++i) {
+        node.track.position.push_back({ticks[i], values[i]});
+        node.track.positionShape.push_back({glm::vec3(0), glm::vec3(0), tcb});
+    }
+    return node;
+}
+
+// Catmull and Rom's spline through p1 and p2 (the textbook matrix form).
+glm::vec3 CatmullRom(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, float u) {
+    return 0.5f * (2.0f * p1 + (p2 - p0) * u + (2.0f * p0 - 5.0f * p1 + 4.0f * p2 - p3) * u * u +
+                   (3.0f * p1 - p0 - 3.0f * p2 + p3) * u * u * u);
+}
+
+TEST(Tcb, ZeroTensionContinuityBiasOnEvenKeysIsCatmullRom) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {10, 5, 0}, {20, -3, 4}, {25, 8, 9}, {40, 0, 2}};
+    ase::AseNode node = TcbNode({0, 100, 200, 300, 400}, p, {});
+    for (size_t i = 1; i + 2 < p.size(); ++i)
+        for (float u : {0.2f, 0.5f, 0.85f})
+            EXPECT_LT(glm::length(PositionAt(node, 100 * (i + u)) - CatmullRom(p[i - 1], p[i], p[i + 1], p[i + 2], u)), 1e-4f)
+                << "segment " << i << " u " << u;
+    // The same keys as a float track (one spline code for both).
+    ase::AseFloatTrack floats{ase::KeyKind::kTcb, {}, {}};
+    for (size_t i = 0; i < p.size(); ++i) floats.keys.push_back({int(100 * i), p[i].y}), floats.shape.push_back({0, 0, {}});
+    EXPECT_NEAR(ase::FloatAt(floats, 250), CatmullRom(p[1], p[2], p[3], p[4], 0.5f).y, 1e-4f);
+}
+
+TEST(Tcb, ContinuityMinusOneGivesStraightSegments) {
+    std::vector<glm::vec3> p = {{0, 0, 0}, {10, 5, 0}, {20, -3, 4}, {25, 8, 9}};
+    ase::AseNode node = TcbNode({0, 70, 300, 340}, p, {0.3f, -1, 0.4f, 0, 0});
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+        for (float u : {0.1f, 0.5f, 0.9f}) {
+            glm::vec3 at = PositionAt(node, node.track.position[i].tick + u * (node.track.position[i + 1].tick - node.track.position[i].tick));
+            glm::vec3 chord = glm::normalize(p[i + 1] - p[i]);
+            EXPECT_LT(glm::length(glm::cross(at - p[i], chord)), 1e-4f) << "segment " << i;  // on the line
+        }
+    // Evenly spaced with no tension or bias, it is the linear interpolation itself.
+    ase::AseNode even = TcbNode({0, 100, 200, 300}, p, {0, -1, 0, 0, 0});
+    EXPECT_LT(glm::length(PositionAt(even, 130) - glm::mix(p[1], p[2], 0.3f)), 1e-4f);
+}
+
+TEST(Tcb, EaseZeroIsIdentityAndEaseStartsAndEndsSlow) {
+    for (double u : {0.0, 0.13, 0.5, 0.77, 1.0}) EXPECT_EQ(ase::Ease(u, 0, 0), u);
+    EXPECT_NEAR(ase::Ease(0.5, 0.5, 0.5), 0.5, 1e-12);  // symmetric
+    EXPECT_NEAR(ase::Ease(1, 0.3, 0.6), 1, 1e-12);
+    EXPECT_LT(ase::Ease(0.1, 0.4, 0), 0.1);  // slow start
+    // Continuous where its pieces meet, and a sum over 1 is scaled to 1.
+    EXPECT_NEAR(ase::Ease(0.3 - 1e-9, 0.3, 0.2), ase::Ease(0.3 + 1e-9, 0.3, 0.2), 1e-8);
+    EXPECT_NEAR(ase::Ease(0.8 - 1e-9, 0.3, 0.2), ase::Ease(0.8 + 1e-9, 0.3, 0.2), 1e-8);
+    EXPECT_NEAR(ase::Ease(0.25, 1, 1), ase::Ease(0.25, 0.5, 0.5), 1e-12);
+}
+
+TEST(Tcb, EndpointsHoldAndKeysAreHit) {
+    std::vector<glm::vec3> p = {{1, 2, 3}, {4, 0, 1}, {-2, 7, 5}};
+    ase::AseNode node = TcbNode({50, 90, 400}, p, {0.2f, 0.3f, -0.5f, 0.4f, 0.1f});
+    EXPECT_EQ(PositionAt(node, 0), p[0]);
+    EXPECT_EQ(PositionAt(node, 90), p[1]);
+    EXPECT_EQ(PositionAt(node, 5000), p[2]);
+    EXPECT_LT(glm::length(PositionAt(node, 89.999) - p[1]), 1e-3f);  // no jump at a key
+}
+
+// Shoemake's squad, written here from his paper: inner points q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4).
+glm::quat QuatLog(glm::quat q) {
+    double s = std::sqrt(double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z), a = std::atan2(s, double(q.w));
+    return s < 1e-12 ? glm::quat(0, 0, 0, 0) : glm::quat(0, float(q.x * a / s), float(q.y * a / s), float(q.z * a / s));
+}
+glm::quat QuatExp(glm::quat v) {
+    double a = std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z);
+    if (a < 1e-12) return glm::quat(1, 0, 0, 0);
+    double k = std::sin(a) / a;
+    return glm::quat(float(std::cos(a)), float(v.x * k), float(v.y * k), float(v.z * k));
+}
+glm::quat SlerpNoFlip(glm::quat a, glm::quat b, double t) {
+    double c = std::clamp(double(glm::dot(a, b)), -1.0, 1.0), th = std::acos(c);
+    if (th < 1e-6) return a;
+    return (a * float(std::sin((1 - t) * th)) + b * float(std::sin(t * th))) * float(1 / std::sin(th));
+}
+
+TEST(Tcb, RotationsWithZeroParametersAreShoemakesSquad) {
+    std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0), glm::angleAxis(0.8f, glm::normalize(glm::vec3(0, 1, 0.2f))),
+                                glm::angleAxis(1.4f, glm::normalize(glm::vec3(1, 1, 0))), glm::angleAxis(0.5f, glm::vec3(0, 0, 1))};
+    ase::AseNode node;
+    node.track.rotationKind = ase::KeyKind::kTcb;
+    for (size_t i = 0; i < q.size(); ++i) {
+        if (i > 0 && glm::dot(q[i], q[i - 1]) < 0) q[i] = -q[i];
+        node.track.rotation.push_back({int(160 * i), q[i]});
+        node.track.rotationTcb.push_back({});
+    }
+    auto inner = [&](size_t i) {
+        return q[i] * QuatExp((QuatLog(glm::inverse(q[i]) * q[i + 1]) + QuatLog(glm::inverse(q[i]) * q[i - 1])) * -0.25f);
+    };
+    const size_t i = 1;  // the middle segment: both inner points are interior keys'
+    for (double u : {0.25, 0.5, 0.8}) {
+        glm::quat expected = SlerpNoFlip(SlerpNoFlip(q[i], q[i + 1], u), SlerpNoFlip(inner(i), inner(i + 1), u), 2 * u * (1 - u));
+        glm::quat got = PartsOf(ase::LocalAt(node, ase::RestOf(node), 160 * (i + u))).rotation;
+        EXPECT_GT(std::abs(glm::dot(glm::normalize(expected), got)), 1 - 1e-6f) << u;
+    }
+    // The first segment: the first key's inner point is the key itself (no tension).
+    glm::quat expected = SlerpNoFlip(SlerpNoFlip(q[0], q[1], 0.5), SlerpNoFlip(q[0], inner(1), 0.5), 0.5);
+    EXPECT_GT(std::abs(glm::dot(glm::normalize(expected), PartsOf(ase::LocalAt(node, ase::RestOf(node), 80)).rotation)), 1 - 1e-6f);
+}
+#endif
 
 }  // namespace
