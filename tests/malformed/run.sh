@@ -50,6 +50,11 @@ failures=0 count=0
 while read -r name expect from message; do
   case $name in ''|'#'*) continue ;; esac
   count=$((count + 1))
+  # "warn FROM ok from asaNN": the warning of a block no step reads yet, until the lesson that reads it.
+  if [[ $message =~ ^ok\ from\ asa([0-9][0-9])$ ]]; then
+    [ "$step_number" -ge "${BASH_REMATCH[1]}" ] && expect=ok
+    message=""
+  fi
   path=$(make_case "$name")
   args=("$path")
   case $kind in
