@@ -1,7 +1,5 @@
-// asa42_keys - section 4.2: key-framed tracks. With "Force Sample" off Max writes a channel's keys
-// (linear, Bezier; TCB in asa43) instead of samples: ase_keys.cpp reads them, and each channel
-// plays by its own kind (key_spline.h, animation.cpp). Before it, asa38 (section 3.8): the binary
-// file read, which holds samples only (a model with keys is not written).
+// asa42_keys - section 4.2: key-framed tracks (linear, Bezier) read by ase_keys.cpp and played by
+// key_spline.h and animation.cpp, each channel by its own kind. The binary file holds samples only.
 //
 //   asa42_keys [MODEL] [--frame F] [--print-tracks] [--print-world FRAME] [--write FILE.asb] [--headless] ...
 #include <cstdint>

@@ -135,6 +135,15 @@ TEST(Keys, BezierIsDeCasteljausCurveThroughAThirdOfTheTangents) {
         EXPECT_LT(glm::length(PositionAt(node, 100 + 90 * u) - DeCasteljau(a, a + outA * 30.0f, b + inB * 30.0f, b, u)), 1e-4f);
 }
 
+// Finite keys give finite values, even where a curve's control points leave the float range.
+TEST(Keys, HugeValuesAndTangentsStayFinite) {
+    ase::AseNode node = BezierNode(glm::vec3(-3e38f), glm::vec3(3e38f), glm::vec3(3e38f), glm::vec3(-3e38f), 1 << 30);
+    for (double tick : {100.0 + (1 << 28), 100.0 + (1 << 29)}) {
+        glm::vec3 at = PositionAt(node, tick);
+        EXPECT_TRUE(std::isfinite(at.x) && std::isfinite(at.y) && std::isfinite(at.z)) << tick;
+    }
+}
+
 TEST(Keys, EndpointsHoldTheFirstAndLastKeys) {
     ase::AseNode node = BezierNode(glm::vec3(1, 2, 3), glm::vec3(1), glm::vec3(4, 5, 6), glm::vec3(1), 50);
     node.tmLocal = glm::translate(glm::mat4(1.0f), glm::vec3(-9));  // the static value is not used: the first key holds
