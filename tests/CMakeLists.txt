@@ -151,6 +151,9 @@ foreach(step IN LISTS ASE_STEPS)
   if(number GREATER_EQUAL 41)
     list(APPEND unit_sources unit/exporters_test.cpp)  # asa41 (section 4.1): blocks an exporter left open
   endif()
+  if(number GREATER_EQUAL 42)
+    list(APPEND unit_sources unit/keys_test.cpp)  # asa42 (section 4.2): key-framed tracks; asa43: TCB
+  endif()
   if(number GREATER_EQUAL 46)
     list(APPEND unit_sources unit/file_camera_test.cpp)  # asa46: the file's cameras
   endif()
