@@ -215,7 +215,8 @@ def check_orientation(report, mesh_line, name, vertices, faces):
         normal = cross(sub(pb, pa), sub(pc, pa))
         if dot(normal, [pa[k] + pb[k] + pc[k] for k in range(3)]) > 0:
             away += 1
-    inward = sum(1 for v in volumes.values() if v <= 0)
+    # (A flat sheet, asa44's signs and sprites, has volume 0 and open edges: it faces no way.)
+    inward = sum(1 for v in volumes.values() if v < 0 or (v == 0 and boundary == 0))
     report.require(inward == 0, mesh_line, '"%s": %d of %d connected pieces face inward (signed volume <= 0)'
                    % (name, inward, len(volumes)))
     return sum(volumes.values()), len(volumes), away / len(faces), boundary

@@ -161,6 +161,12 @@ class Material:
     shine_strength: float = 0.0
     self_illum: float = 0.0
     diffuse_map: Optional[Map] = None
+    # asa44: how the material shows through (Max's Extended Parameters and its maps).
+    transparency: float = 0.0
+    two_sided: bool = False
+    xp_type: str = "Filter"             # *MATERIAL_XP_TYPE: Filter, Subtractive or Additive
+    self_illum_map: Optional[Map] = None
+    opacity_map: Optional[Map] = None
     # A Multi/Sub-Object material: its sub-materials, chosen per face by *MESH_MTLID.
     submaterials: List["Material"] = field(default_factory=list)
 
@@ -193,6 +199,8 @@ class GeomObject:
     parent: Optional[str] = None        # *NODE_PARENT
     scale: Vec3 = (1.0, 1.0, 1.0)       # along the node's own axes, before the rotation
     animation: Optional[Animation] = None
+    # asa44: *NODE_VISIBILITY_TRACK as a Bezier float controller: (tick, value, in, out) keys.
+    visibility: Optional[List[Tuple[int, float, float, float]]] = None
 
     def tm_rows(self) -> Mat3:
         """*TM_ROW0..2: the images of the local axes, scale included."""
@@ -285,11 +293,11 @@ def write_scene(w: AseWriter, max_file_name: str):
         w.line("*SCENE_AMBIENT_STATIC " + f4s((0, 0, 0)))
 
 
-def write_map_diffuse(w: AseWriter, m: Map):
-    with w.block("*MAP_DIFFUSE"):
+def write_map_diffuse(w: AseWriter, m: Map, key="*MAP_DIFFUSE", subno=1):
+    with w.block(key):
         w.line('*MAP_NAME "%s"' % m.name)
         w.line('*MAP_CLASS "Bitmap"')
-        w.line("*MAP_SUBNO 1")
+        w.line("*MAP_SUBNO %d" % subno)
         w.line("*MAP_AMOUNT 1.0000")
         w.line('*BITMAP "%s"' % m.bitmap)
         w.line("*MAP_TYPE Screen")
@@ -316,7 +324,7 @@ def write_material_body(w: AseWriter, m: Material):
     w.line("*MATERIAL_SPECULAR " + f4s(m.specular))
     w.line("*MATERIAL_SHINE " + f4(m.shine))
     w.line("*MATERIAL_SHINESTRENGTH " + f4(m.shine_strength))
-    w.line("*MATERIAL_TRANSPARENCY 0.0000")
+    w.line("*MATERIAL_TRANSPARENCY " + f4(m.transparency))
     w.line("*MATERIAL_WIRESIZE 1.0000")
     if m.submaterials:
         # As in the corpus's Multi/Sub-Object materials: the count, then the numbered blocks.
@@ -328,10 +336,16 @@ def write_material_body(w: AseWriter, m: Material):
     w.line("*MATERIAL_SHADING Blinn")
     w.line("*MATERIAL_XP_FALLOFF 0.0000")
     w.line("*MATERIAL_SELFILLUM " + f4(m.self_illum))
+    if m.two_sided:
+        w.line("*MATERIAL_TWOSIDED")
     w.line("*MATERIAL_FALLOFF In")
-    w.line("*MATERIAL_XP_TYPE Filter")
+    w.line("*MATERIAL_XP_TYPE " + m.xp_type)
     if m.diffuse_map:
         write_map_diffuse(w, m.diffuse_map)
+    if m.self_illum_map:  # Max's map channels: 5 self-illumination, 6 opacity
+        write_map_diffuse(w, m.self_illum_map, "*MAP_SELFILLUM", 5)
+    if m.opacity_map:
+        write_map_diffuse(w, m.opacity_map, "*MAP_OPACITY", 6)
 
 
 def write_material_list(w: AseWriter, materials: Sequence[Material]):
@@ -480,6 +494,11 @@ def write_geomobject(w: AseWriter, obj: GeomObject, options: ExportOptions):
         w.line("*PROP_RECVSHADOW 1")
         if obj.animation is not None:
             write_tm_animation(w, obj.name, obj.animation)
+        if obj.visibility is not None:  # as in the corpus's Job_change.ase: after the tracks
+            with w.block("*NODE_VISIBILITY_TRACK"):
+                with w.block("*CONTROL_FLOAT_BEZIER"):
+                    for tick, value, tan_in, tan_out in obj.visibility:
+                        w.line("*CONTROL_BEZIER_FLOAT_KEY %d\t%s\t%s\t%s\t15" % (tick, f4(value), f4(tan_in), f4(tan_out)))
         if obj.material_ref is not None:
             w.line("*MATERIAL_REF %d" % obj.material_ref)
         else:
@@ -1318,6 +1337,80 @@ def make_submaterial():
               ExportOptions(mapping=True, vertex_colors=True, normals=True))
 
 
+def plane(width, height, facing_back=False) -> Mesh:
+    """A standing quad in Max's XZ plane, its pivot at the bottom centre, mapped with the whole
+    image; it faces -Y (the front), or +Y with facing_back."""
+    x = width / 2.0
+    u0, u1 = (1.0, 0.0) if facing_back else (0.0, 1.0)  # the image upright seen from the side it faces
+    mesh = Mesh(vertices=[(-x, 0, 0), (x, 0, 0), (x, 0, height), (-x, 0, height)],
+                tverts=[(u0, 0.0, 0.0), (u1, 0.0, 0.0), (u1, 1.0, 0.0), (u0, 1.0, 0.0)])
+    corners = (1, 0, 3, 2) if facing_back else (0, 1, 2, 3)
+    mesh.faces = quad(*corners)
+    mesh.tfaces = [(f.a, f.b, f.c) for f in mesh.faces]  # the texture vertices are numbered as the vertices
+    return mesh
+
+
+def make_glow_image(file_name):
+    """A soft white disc on black: as an opacity map, opaque in the middle and clear at the rim."""
+    size = 64
+    image = Image(size, size)
+    for y in range(size):
+        for x in range(size):
+            r = math.hypot(x + 0.5 - size / 2, y + 0.5 - size / 2) / (size / 2)
+            level = int(round(255 * max(0.0, 1.0 - r)))
+            image.rows[y][x] = (level, level, level)
+    image.save_bmp(file_name)
+
+
+def make_visibility():
+    """asa44: what shows through. In front of an opaque wall, a row of boxes: opaque, transparent
+    (Filter), Additive and self-illuminated; in front of them two signs facing away from the camera
+    (one two-sided, one not: only the first is seen from behind), a box that fades out by its
+    visibility track (1 at frame 0, 0.3 at frame 50, 0 at frame 100) and an additive glow sprite
+    whose opacity and self-illumination are a soft disc (asa00_glow.bmp)."""
+    make_glow_image("asa00_glow.bmp")
+    glow = Map("Glow", r"C:\3dsmax\maps\asa00_glow.bmp")
+    materials = [
+        default_material("Wall", (0.80, 0.78, 0.72)),
+        default_material("Opaque", (0.25, 0.40, 0.75)),
+        default_material("Glass", (0.40, 0.85, 0.90), transparency=0.6),
+        default_material("Glow", (0.95, 0.55, 0.15), transparency=0.4, xp_type="Additive"),
+        default_material("Lamp", (0.30, 0.85, 0.30), self_illum=1.0),
+        default_material("TwoSided", (0.90, 0.30, 0.50), two_sided=True),
+        default_material("OneSided", (0.90, 0.30, 0.50)),
+        default_material("Ghost", (0.85, 0.80, 0.30)),
+        default_material("Spark", (1.00, 0.60, 0.20), two_sided=True, xp_type="Additive",
+                         self_illum_map=glow, opacity_map=glow),
+    ]
+    fade = [(0, 1.0, 0.0, 0.0), (50 * TICKS_PER_FRAME, 0.3, 0.0, 0.0), (100 * TICKS_PER_FRAME, 0.0, 0.0, 0.0)]
+    objects = [GeomObject("Wall", max_box(280, 4, 60, mapping=True), position=(50, 60, 0), material_ref=0)]
+    for k, name in enumerate(["Opaque", "Glass", "Glow", "Lamp"]):
+        objects.append(GeomObject(name, max_box(30, 30, 30, mapping=True), position=(-75 + 50 * k, 0, 0), material_ref=1 + k))
+    objects += [
+        GeomObject("Sign_TwoSided", plane(30, 30, facing_back=True), position=(-75, -50, 0), material_ref=5),
+        GeomObject("Sign_OneSided", plane(30, 30, facing_back=True), position=(-25, -50, 0), material_ref=6),
+        GeomObject("Ghost", max_box(30, 30, 30, mapping=True), position=(25, -50, 0), material_ref=7, visibility=fade),
+        GeomObject("Spark", plane(50, 50), position=(75, -50, 0), material_ref=8),
+    ]
+    write_ase("asa00_visibility.ASE", materials, objects, ExportOptions(mapping=True, normals=True))
+
+
+def make_overlap():
+    """asa44: the draw order. Two transparent quads facing the camera, half overlapping: Red first
+    in the file, Blue second. Their position tracks swap them: at frame 0 Red is 20 units nearer the
+    camera, at frame 100 Blue is. The nearer one's colour must win where they overlap."""
+    materials = [default_material("Red", (0.95, 0.10, 0.10), transparency=0.4, two_sided=True),
+                 default_material("Blue", (0.10, 0.20, 0.95), transparency=0.4, two_sided=True)]
+    objects = []
+    for k, name in enumerate(["Red", "Blue"]):
+        # Each moves to the other's place: the pair turned half round, as if seen from the other side.
+        start = (-12 + 24 * k, -10 + 20 * k, 0)
+        track = [(0, start), (100 * TICKS_PER_FRAME, (-start[0], -start[1], 0))]
+        objects.append(GeomObject(name, plane(40, 40), position=track[0][1], material_ref=k,
+                                  animation=Animation(pos=track)))
+    write_ase("asa00_overlap.ASE", materials, objects, ExportOptions(mapping=True, normals=True))
+
+
 def make_robot_arm():
     """An animated robot arm: a hierarchy of 9 nodes, one of them a Dummy.
 
@@ -1408,6 +1501,8 @@ def main():
     make_textured()
     make_robot_arm()
     make_submaterial()
+    make_visibility()
+    make_overlap()
 
 
 if __name__ == "__main__":

@@ -91,8 +91,8 @@ struct AseTrack {
     bool Empty() const { return position.empty() && rotation.empty() && scale.empty(); }
 };
 
-// asa44: a *NODE_VISIBILITY_TRACK: *CONTROL_FLOAT_SAMPLE tick value, or *CONTROL_BEZIER_FLOAT_KEY
-// tick value in out flags (the tangents are slopes, value a tick), ticks in order.
+// asa44: a *NODE_VISIBILITY_TRACK's keys: *CONTROL_FLOAT_KEY tick value (sampled or linear), or
+// *CONTROL_BEZIER_FLOAT_KEY tick value in out flags (tangents in value a tick), ticks in order.
 struct AseVisibilityKey {
     int tick;
     float value, inTangent, outTangent;

@@ -77,7 +77,6 @@ private:
     void ReadScaleTrack(std::vector<AseScaleKey>& keys);
     // ase_visibility.cpp (asa44)
     bool ReadMaterialLook(AseMaterial& material, const std::string& line);
-    void ReadMapBitmap(std::string& bitmap, int& bitmapLine);
     void ReadVisibilityTrack(AseVisibility& track);
 
     LineReader reader_;

@@ -22,45 +22,34 @@ bool AseParser::ReadMaterialLook(AseMaterial& material, const std::string& line)
         else if (!KeyIs(type, "Filter"))
             Warn(reader_.Path(), reader_.Line(), "*MATERIAL_XP_TYPE \"" + std::string(type) + "\" is none of Filter, "
                                                  "Subtractive, Additive; blending as Filter");
-    } else if (OpensBlock(reader_, line, "*MAP_SELFILLUM")) {
-        ReadMapBitmap(material.selfIllumBitmap, material.selfIllumLine);
-    } else if (OpensBlock(reader_, line, "*MAP_OPACITY")) {
-        ReadMapBitmap(material.opacityBitmap, material.opacityLine);
+    } else if (OpensBlock(reader_, line, "*MAP_SELFILLUM") || OpensBlock(reader_, line, "*MAP_OPACITY")) {
+        AseMaterial map;  // read as a diffuse map, for its bitmap (placed as the diffuse map is)
+        ReadDiffuseMap(map);
+        bool opacity = KeyIs(line, "*MAP_OPACITY");
+        (opacity ? material.opacityBitmap : material.selfIllumBitmap) = map.bitmap;
+        (opacity ? material.opacityLine : material.selfIllumLine) = map.bitmapLine;
     } else {
         return false;
     }
     return true;
 }
 
-// The *BITMAP of a map block (its placement is taken to be the diffuse map's).
-void AseParser::ReadMapBitmap(std::string& bitmap, int& bitmapLine) {
-    int depth = reader_.Depth();
-    std::string line;
-    while (NextInBlock(reader_, depth, line)) {
-        if (KeyIs(line, "*BITMAP")) {
-            bitmap = ValueScanner(reader_, line).Quoted("bitmap path");
-            bitmapLine = reader_.Line();
-        } else {
-            SkipBlockIfOpened(reader_, line);
-        }
-    }
-}
-
-// *NODE_VISIBILITY_TRACK { *CONTROL_FLOAT_SAMPLE {..} | *CONTROL_FLOAT_BEZIER {..} }
+// *NODE_VISIBILITY_TRACK { one of *CONTROL_FLOAT_SAMPLE "class" {..}, *CONTROL_FLOAT_LINEAR {..}
+// (both: *CONTROL_FLOAT_KEY tick value) or *CONTROL_FLOAT_BEZIER {..} }
 void AseParser::ReadVisibilityTrack(AseVisibility& track) {
     int depth = reader_.Depth();
     std::string line;
     while (NextInBlock(reader_, depth, line)) {
         bool bezier = OpensBlock(reader_, line, "*CONTROL_FLOAT_BEZIER");
-        if (!bezier && !OpensBlock(reader_, line, "*CONTROL_FLOAT_SAMPLE")) {
+        if (!bezier && !OpensBlock(reader_, line, "*CONTROL_FLOAT_SAMPLE") && !OpensBlock(reader_, line, "*CONTROL_FLOAT_LINEAR")) {
             if (!line.empty() && line.back() == '{')
-                Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled and Bezier "
-                                                     "visibility are); the node stays visible");
+                Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled, linear and "
+                                                     "Bezier visibility are); the node stays visible");
             SkipBlockIfOpened(reader_, line);
             continue;
         }
         track = AseVisibility{{}, bezier};
-        const char* key = bezier ? "*CONTROL_BEZIER_FLOAT_KEY" : "*CONTROL_FLOAT_SAMPLE";
+        const char* key = bezier ? "*CONTROL_BEZIER_FLOAT_KEY" : "*CONTROL_FLOAT_KEY";
         int inner = reader_.Depth();
         while (NextInBlock(reader_, inner, line)) {
             if (!KeyIs(line, key)) {

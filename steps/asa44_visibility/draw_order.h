@@ -1,10 +1,7 @@
-// draw_order.h - asa44: opaque parts first, then the see-through ones from back to front.
-//
-// A see-through part (faded by its visibility, a transparent material, an opacity map, additive
-// or subtractive) blends with what is already drawn behind it and writes no depth, so what lies
-// behind it must be drawn before it. Opaque parts are drawn at once; see-through ones wait, and
-// at the end are drawn sorted by the distance from the camera to their centre, the farthest
-// first. The unit is a surface: one mesh's range of one sub-material, as the step draws them.
+// draw_order.h - asa44: opaque surfaces first, then the see-through ones from back to front.
+// A see-through surface (faded by its node's visibility, transparent, opacity-mapped, additive)
+// blends with what is drawn behind it and writes no depth, so what is behind must come first.
+// The unit is a surface as the step draws it: one mesh's range of one sub-material.
 #pragma once
 
 #include <cstddef>
@@ -18,16 +15,16 @@
 
 namespace ase {
 
-// The centre of the box around the corners of `faces` (in the mesh's own space).
+// The centre of the box around the corners of `faces`, in the mesh's space.
 glm::vec3 RangeCenter(const AseMesh& mesh, const std::vector<std::size_t>& faces);
 
 class DrawOrder {
 public:
     explicit DrawOrder(Renderer& renderer) : renderer_(renderer) {}
-    // Draws an opaque surface now; keeps a see-through one (its opacity times `visibility`) for
-    // DrawSeeThrough. A hidden one (visibility 0) is not drawn.
+    // An opaque surface is drawn now, a hidden one (visibility 0) never; a see-through one, its
+    // opacity times `visibility`, waits for DrawSeeThrough.
     void Add(const GpuMesh& mesh, const glm::mat4& world, const Surface& surface, float visibility);
-    // The see-through surfaces kept, from the farthest to the nearest; then none is kept.
+    // The waiting surfaces, the farthest from the camera (to its centre) first.
     void DrawSeeThrough();
 
 private:

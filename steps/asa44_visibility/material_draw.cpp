@@ -32,29 +32,8 @@ glm::mat3 UvTransform(const AseUvTransform& uv) {
     return flip * max * flip;
 }
 
-namespace {
-// A material's bitmap into `texture` (a checker, with a warning, where it is missing or broken).
-void LoadBitmap(Texture& texture, const AseFile& file, const std::string& path, const std::string& bitmap, int line) {
-    if (bitmap.empty()) return;
-    BitmapSearch search = FindBitmap(path, bitmap);
-    // asa38 (section 3.8): a binary file's bitmaps are beside the text file it was written from.
-    if (search.found.empty() && !file.textSource.empty()) search = FindBitmap(file.textSource, bitmap);
-    std::string why;
-    if (search.found.empty()) {
-        why = "not found (looked for " + search.searched + ")";
-    } else if (texture.Load(search.found, why)) {
-        std::printf("bitmap \"%s\" is %s\n", bitmap.c_str(), search.found.c_str());
-        return;
-    } else {
-        why = "(found as " + search.found + ") cannot be used: " + why;
-    }
-    Warn(path, line, "bitmap \"" + bitmap + "\" " + why + "; showing a checker instead");
-    texture.MakeChecker();
-}
-}  // namespace
-
 // As asa13 did for the one texture of a material, now for each sub-material too (asa44: and
-// its self-illumination and opacity maps).
+// its self-illumination and opacity maps, three textures a sub-material).
 void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
     Clear();
     textures_.resize(file.materials.size());
@@ -62,11 +41,26 @@ void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
         const AseMaterial& top = file.materials[i];
         std::size_t count = top.submaterials.empty() ? 1 : top.submaterials.size();
         textures_[i].resize(3 * count);
-        for (std::size_t k = 0; k < count; ++k) {
-            const AseMaterial& material = MaterialOfRange(top, int(k));
-            LoadBitmap(textures_[i][3 * k], file, path, material.bitmap, material.bitmapLine);
-            LoadBitmap(textures_[i][3 * k + 1], file, path, material.selfIllumBitmap, material.selfIllumLine);
-            LoadBitmap(textures_[i][3 * k + 2], file, path, material.opacityBitmap, material.opacityLine);
+        for (std::size_t k = 0; k < 3 * count; ++k) {
+            const AseMaterial& material = MaterialOfRange(top, int(k / 3));
+            Texture& texture = textures_[i][k];
+            const std::string& bitmap = k % 3 == 0 ? material.bitmap : k % 3 == 1 ? material.selfIllumBitmap : material.opacityBitmap;
+            if (bitmap.empty()) continue;
+            BitmapSearch search = FindBitmap(path, bitmap);
+            // asa38 (section 3.8): a binary file's bitmaps are beside the text file it was written from.
+            if (search.found.empty() && !file.textSource.empty()) search = FindBitmap(file.textSource, bitmap);
+            std::string why;
+            if (search.found.empty()) {
+                why = "not found (looked for " + search.searched + ")";
+            } else if (texture.Load(search.found, why)) {
+                std::printf("bitmap \"%s\" is %s\n", bitmap.c_str(), search.found.c_str());
+                continue;
+            } else {
+                why = "(found as " + search.found + ") cannot be used: " + why;
+            }
+            int line = k % 3 == 0 ? material.bitmapLine : k % 3 == 1 ? material.selfIllumLine : material.opacityLine;
+            Warn(path, line, "bitmap \"" + bitmap + "\" " + why + "; showing a checker instead");
+            texture.MakeChecker();
         }
     }
 }
