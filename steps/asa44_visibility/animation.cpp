@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "key_spline.h"
+
 namespace ase {
 namespace {
 
@@ -59,7 +61,38 @@ glm::mat4 ScaleMatrix(const glm::vec3& scale, const glm::quat& axes) {
     return turn * glm::scale(glm::mat4(1.0f), scale) * glm::transpose(turn);
 }
 
+// asa42 (section 4.2): a key-framed channel at `tick` (the reader gives one at least a key).
+// Rotations and scale axes: slerp between the keys (Max writes no rotation tangents).
+glm::vec3 KeyedPosition(const AseTrack& track, double tick) {
+    return SplineAt(track.positionKind, track.position, track.positionShape, SpanAt(track.position, tick),
+                    [](const AsePosKey& key) { return key.position; });
+}
+glm::quat KeyedRotation(const AseTrack& track, double tick) {
+    KeySpan span = SpanAt(track.rotation, tick);
+    const std::vector<AseRotKey>& keys = track.rotation;
+    if (span.u <= 0) return keys[span.i].rotation;
+    return Slerp(keys[span.i].rotation, keys[span.i + 1].rotation, span.u);
+}
+AseScaleKey KeyedScale(const AseTrack& track, double tick) {
+    KeySpan span = SpanAt(track.scale, tick);
+    const std::vector<AseScaleKey>& keys = track.scale;
+    glm::vec3 factors = SplineAt(track.scaleKind, keys, track.scaleShape, span, [](const AseScaleKey& key) { return key.scale; });
+    if (span.u <= 0) return {0, factors, keys[span.i].axes};
+    return {0, factors, Slerp(keys[span.i].axes, keys[span.i + 1].axes, span.u)};
+}
+
 }  // namespace
+
+// asa42: a float track at `tick`: its samples as asa26 plays them, or its keys. No keys: 1 (Max's
+// default visibility).
+float FloatAt(const AseFloatTrack& track, double tick) {
+    if (track.keys.empty()) return 1.0f;
+    if (track.kind != KeyKind::kSampled)
+        return SplineAt(track.kind, track.keys, track.shape, SpanAt(track.keys, tick), [](const AseFloatKey& key) { return key.value; });
+    Bracket<AseFloatKey> b = KeysAround(track.keys, SamplingStep(track.keys), tick);
+    if (!b.from) return track.keys.front().value;
+    return float(b.from->value + (b.to->value - b.from->value) * b.t);
+}
 
 LocalParts RestOf(const AseNode& node) {
     const glm::mat4& local = node.tmLocal;
@@ -83,15 +116,21 @@ glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick) {
     if (node.track.Empty()) return node.tmLocal;  // not animated: exactly as the file says
     const AseTrack& track = node.track;
 
+    // asa42 (section 4.2): each channel by its own kind, so one node may mix samples and keys.
     glm::vec3 position = rest.position;
-    if (auto b = KeysAround(track.position, rest.positionStep, tick); b.from)
+    if (track.positionKind != KeyKind::kSampled) position = KeyedPosition(track, tick);
+    else if (auto b = KeysAround(track.position, rest.positionStep, tick); b.from)
         position = glm::mix(b.from->position, b.to->position, float(b.t));
 
     glm::quat rotation = rest.rotation;
-    if (auto b = KeysAround(track.rotation, rest.rotationStep, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
+    if (track.rotationKind != KeyKind::kSampled) rotation = KeyedRotation(track, tick);
+    else if (auto b = KeysAround(track.rotation, rest.rotationStep, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
 
     glm::mat4 scale = ScaleMatrix(rest.scale, glm::quat(1, 0, 0, 0));
-    if (auto b = KeysAround(track.scale, rest.scaleStep, tick); b.from) {
+    if (track.scaleKind != KeyKind::kSampled) {
+        AseScaleKey keyed = KeyedScale(track, tick);
+        scale = ScaleMatrix((rest.scale.x < 0 ? -1.0f : 1.0f) * keyed.scale, keyed.axes);
+    } else if (auto b = KeysAround(track.scale, rest.scaleStep, tick); b.from) {
         float mirror = rest.scale.x < 0 ? -1.0f : 1.0f;
         glm::vec3 factors = glm::mix(b.from->scale, b.to->scale, float(b.t));
         scale = ScaleMatrix(mirror * factors, Slerp(b.from->axes, b.to->axes, b.t));

@@ -84,22 +84,36 @@ struct AseScaleKey {
     glm::vec3 scale;     // *CONTROL_SCALE_SAMPLE: the factors (x, z, y) ...
     glm::quat axes;      // ... along these axes (the sample's axis and angle)
 };
+// asa42 (section 4.2): how a channel goes from key to key. Sampled: asa24's samples, asa26's
+// interpolation. Key-framed (Max's controllers, "Force Sample" off): linear, Bezier (tangents), TCB.
+enum class KeyKind { kSampled, kLinear, kBezier, kTcb };
+// asa42: a key-framed key's shape. Bezier: the tangents in units a tick (`in` points back
+// from the key), read x, z, y like the values.
+template <class V>
+struct AseKeyShape {
+    V in{}, out{};
+};
 struct AseTrack {
-    std::vector<AsePosKey> position;   // *CONTROL_POS_TRACK
-    std::vector<AseRotKey> rotation;   // *CONTROL_ROT_TRACK
-    std::vector<AseScaleKey> scale;    // *CONTROL_SCALE_TRACK
+    std::vector<AsePosKey> position;   // *CONTROL_POS_TRACK, or the keys of a position controller
+    std::vector<AseRotKey> rotation;   // *CONTROL_ROT_TRACK, or the keys (accumulated the same way)
+    std::vector<AseScaleKey> scale;    // *CONTROL_SCALE_TRACK, or the keys
     bool Empty() const { return position.empty() && rotation.empty() && scale.empty(); }
+    // asa42: each channel's kind, and a key-framed channel's shapes (one a key).
+    KeyKind positionKind = KeyKind::kSampled, rotationKind = KeyKind::kSampled, scaleKind = KeyKind::kSampled;
+    std::vector<AseKeyShape<glm::vec3>> positionShape, scaleShape;
+    bool KeyFramed() const {
+        return positionKind != KeyKind::kSampled || rotationKind != KeyKind::kSampled || scaleKind != KeyKind::kSampled;
+    }
 };
-
-// asa44: a *NODE_VISIBILITY_TRACK's keys: *CONTROL_FLOAT_KEY tick value (sampled or linear), or
-// *CONTROL_BEZIER_FLOAT_KEY tick value in out flags (tangents in value a tick), ticks in order.
-struct AseVisibilityKey {
+// asa42: a float track (*NODE_VISIBILITY_TRACK's): samples (*CONTROL_FLOAT_SAMPLE) or a float controller.
+struct AseFloatKey {
     int tick;
-    float value, inTangent, outTangent;
+    float value;
 };
-struct AseVisibility {
-    std::vector<AseVisibilityKey> keys;
-    bool bezier = false;  // false: sampled, straight lines between the samples
+struct AseFloatTrack {
+    KeyKind kind = KeyKind::kSampled;
+    std::vector<AseFloatKey> keys;
+    std::vector<AseKeyShape<float>> shape;  // one a key of a key-framed track
 };
 
 // asa22 (section 2.1): a node of the scene's hierarchy. Every object is one: a *GEOMOBJECT,
@@ -116,7 +130,7 @@ struct AseNode {
     // asa22 (section 2.1): the matrix relative to the parent: inverse(parent's world) * world.
     glm::mat4 tmLocal{1.0f};
     AseTrack track;  // asa24 (section 2.3): its *TM_ANIMATION (a camera's second one is its target's)
-    AseVisibility visibility;  // asa44: its *NODE_VISIBILITY_TRACK (no keys: always 1)
+    AseFloatTrack visibility;  // asa44: its *NODE_VISIBILITY_TRACK (no keys: always 1)
 };
 
 // asa32 (section 3.2): how a map lies on the surface: *UVW_U_OFFSET, *UVW_V_OFFSET,

@@ -44,7 +44,7 @@ bool AseParser::ReadNodeLine(AseFile& file, int node, int& nodeTms, const std::s
         AseNode& last = file.nodes.back();
         (last.kind == "TARGET" && name == last.name ? last : file.nodes[size_t(node)]).track = std::move(track);
     } else if (OpensBlock(reader_, line, "*NODE_VISIBILITY_TRACK")) {  // asa44: ase_visibility.cpp
-        ReadVisibilityTrack(file.nodes[size_t(node)].visibility);
+        ReadFloatTrack(file.nodes[size_t(node)].visibility);
     } else if (KeyIs(line, "*CONTROL_POS_TRACK") || KeyIs(line, "*CONTROL_ROT_TRACK") ||
                KeyIs(line, "*CONTROL_SCALE_TRACK")) {
         reader_.Fail(std::string(KeyOf(line)) + " outside a *TM_ANIMATION block");

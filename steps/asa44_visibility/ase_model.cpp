@@ -11,7 +11,6 @@
 #include "common/error.h"
 #include "light.h"
 #include "normals.h"
-#include "visibility.h"
 
 namespace ase {
 

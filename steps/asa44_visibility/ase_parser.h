@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -75,9 +76,14 @@ private:
     void ReadPositionTrack(std::vector<AsePosKey>& keys);
     void ReadRotationTrack(std::vector<AseRotKey>& keys);
     void ReadScaleTrack(std::vector<AseScaleKey>& keys);
+    // ase_keys.cpp (asa42)
+    void ReadKeyLines(const char* key, const std::function<void(int, ValueScanner&)>& read);
+    AseKeyShape<glm::vec3> ReadTangents(ValueScanner& values, KeyKind kind);
+    bool ReadKeyedChannel(AseTrack& track, const std::string& line);
+    void ReadFloatKey(AseFloatTrack& track, int tick, ValueScanner& values);
+    void ReadFloatTrack(AseFloatTrack& track);  // from the line after its block's '{'
     // ase_visibility.cpp (asa44)
     bool ReadMaterialLook(AseMaterial& material, const std::string& line);
-    void ReadVisibilityTrack(AseVisibility& track);
 
     LineReader reader_;
     std::uintmax_t fileSize_ = 0;

@@ -1,5 +1,6 @@
-// ase_visibility.cpp - asa44: what makes a part show through. A material's two sides, its
-// self-illumination and opacity map and how it is blended; a node's *NODE_VISIBILITY_TRACK.
+// ase_visibility.cpp - asa44: what makes a part show through: a material's two sides, its
+// self-illumination and opacity map and how it is blended (the node's *NODE_VISIBILITY_TRACK is
+// asa42's float track, ase_keys.cpp).
 #include "ase_parser.h"
 
 #include <algorithm>
@@ -32,37 +33,6 @@ bool AseParser::ReadMaterialLook(AseMaterial& material, const std::string& line)
         return false;
     }
     return true;
-}
-
-// *NODE_VISIBILITY_TRACK { one of *CONTROL_FLOAT_SAMPLE "class" {..}, *CONTROL_FLOAT_LINEAR {..}
-// (both: *CONTROL_FLOAT_KEY tick value) or *CONTROL_FLOAT_BEZIER {..} }
-void AseParser::ReadVisibilityTrack(AseVisibility& track) {
-    int depth = reader_.Depth();
-    std::string line;
-    while (NextInBlock(reader_, depth, line)) {
-        bool bezier = OpensBlock(reader_, line, "*CONTROL_FLOAT_BEZIER");
-        if (!bezier && !OpensBlock(reader_, line, "*CONTROL_FLOAT_SAMPLE") && !OpensBlock(reader_, line, "*CONTROL_FLOAT_LINEAR")) {
-            if (!line.empty() && line.back() == '{')
-                Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled, linear and "
-                                                     "Bezier visibility are); the node stays visible");
-            SkipBlockIfOpened(reader_, line);
-            continue;
-        }
-        track = AseVisibility{{}, bezier};
-        const char* key = bezier ? "*CONTROL_BEZIER_FLOAT_KEY" : "*CONTROL_FLOAT_KEY";
-        int inner = reader_.Depth();
-        while (NextInBlock(reader_, inner, line)) {
-            if (!KeyIs(line, key)) {
-                SkipBlockIfOpened(reader_, line);
-                continue;
-            }
-            ValueScanner values(reader_, line);
-            int tick = ReadTick(values, track.keys.empty() ? 0 : track.keys.back().tick, track.keys.empty());
-            AseVisibilityKey k{tick, values.Float("visibility"), 0, 0};
-            if (bezier) k.inTangent = values.Float("in tangent"), k.outTangent = values.Float("out tangent");
-            track.keys.push_back(k);
-        }
-    }
 }
 
 }  // namespace ase

@@ -1,10 +1,26 @@
-// draw_order.cpp - asa44: the draw order of opaque and see-through surfaces.
+// draw_order.cpp - asa44: the visibility, and the draw order of opaque and see-through surfaces.
 #include "draw_order.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "animation.h"
+
 namespace ase {
+
+float VisibilityAt(const AseFloatTrack& track, double tick) {
+    float value = FloatAt(track, tick);
+    return value > 0.0f ? std::min(value, 1.0f) : 0.0f;  // (and a NaN of a broken curve: hidden)
+}
+
+void NodeVisibilities(const AseFile& file, double tick, std::vector<float>& visibility) {
+    visibility.resize(file.nodes.size());
+    for (size_t i = 0; i < file.nodes.size(); ++i) {
+        const AseNode& node = file.nodes[i];
+        float inherited = node.parent >= 0 && size_t(node.parent) < i ? visibility[size_t(node.parent)] : 1.0f;
+        visibility[i] = inherited * VisibilityAt(node.visibility, tick);
+    }
+}
 
 glm::vec3 RangeCenter(const AseMesh& mesh, const std::vector<std::size_t>& faces) {
     glm::vec3 lo(1e30f), hi(-1e30f);

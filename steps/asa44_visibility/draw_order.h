@@ -1,7 +1,7 @@
-// draw_order.h - asa44: opaque surfaces first, then the see-through ones from back to front.
-// A see-through surface (faded by its node's visibility, transparent, opacity-mapped, additive)
-// blends with what is drawn behind it and writes no depth, so what is behind must come first.
-// The unit is a surface as the step draws it: one mesh's range of one sub-material.
+// draw_order.h - asa44: the node's visibility, and the draw order: opaque surfaces first, then
+// the see-through ones (faded by the visibility, transparent, opacity-mapped, additive) from back to
+// front, since each blends with what is drawn behind it and writes no depth. The unit is a surface
+// as the step draws it: one mesh's range of one sub-material.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +14,13 @@
 #include "renderer.h"
 
 namespace ase {
+
+// The visibility track's value at `tick` (asa42's FloatAt) as Max takes it: clamped to 0..1, so
+// 0 hides the node, 1 shows it (a curve above 1 too), between fades it. No keys: 1.
+float VisibilityAt(const AseFloatTrack& track, double tick);
+// Every node's: its own times its parent's (Max's "Inherit Visibility", on unless turned off; the
+// exporter does not write it). Parents come first.
+void NodeVisibilities(const AseFile& file, double tick, std::vector<float>& visibility);
 
 // The centre of the box around the corners of `faces`, in the mesh's space.
 glm::vec3 RangeCenter(const AseMesh& mesh, const std::vector<std::size_t>& faces);

@@ -9,7 +9,6 @@
 
 #include "animation.h"
 #include "light.h"
-#include "visibility.h"
 
 namespace ase {
 

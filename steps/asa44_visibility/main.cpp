@@ -1,8 +1,9 @@
-// asa38_binary_read - section 3.8: the binary file read. A file that starts "ASEB" is opened by
-// the binary reader (binary_reader.cpp, binary_decode.cpp), every count, offset and index
-// checked before it is used; the text and its binary form give the same commands and pictures.
+// asa42_keys - section 4.2: key-framed tracks. With "Force Sample" off Max writes a channel's keys
+// (linear, Bezier; TCB in asa43) instead of samples: ase_keys.cpp reads them, and each channel
+// plays by its own kind (key_spline.h, animation.cpp). Before it, asa38 (section 3.8): the binary
+// file read, which holds samples only (a model with keys is not written).
 //
-//   asa38_binary_read MODEL.asb [--instances N] [--flat] [--print-...] [--write FILE.asb] [--headless] ...
+//   asa42_keys [MODEL] [--frame F] [--print-tracks] [--print-world FRAME] [--write FILE.asb] [--headless] ...
 #include <cstdint>
 #include <cstdio>
 #include <memory>

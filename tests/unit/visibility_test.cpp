@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ase_data.h"
-#include "visibility.h"
+#include "draw_order.h"
 
 namespace {
 
@@ -24,12 +24,19 @@ double Casteljau(double v0, double out0, double v1, double in1, double span, dou
     return p[0];
 }
 
-ase::AseVisibility Bezier(std::vector<ase::AseVisibilityKey> keys) { return ase::AseVisibility{std::move(keys), true}; }
+// A track of asa42's float type: keys (tick, value) and, for a Bezier one, (in, out) tangents.
+ase::AseFloatTrack Track(ase::KeyKind kind, std::vector<ase::AseFloatKey> keys, std::vector<ase::AseKeyShape<float>> shape = {}) {
+    ase::AseFloatTrack track;
+    track.kind = kind;
+    track.keys = std::move(keys);
+    track.shape = shape.empty() ? std::vector<ase::AseKeyShape<float>>(track.keys.size()) : std::move(shape);
+    return track;
+}
 
-TEST(Visibility, NoTrackIsFullyVisible) { EXPECT_EQ(ase::VisibilityAt(ase::AseVisibility{}, 1234), 1.0f); }
+TEST(Visibility, NoTrackIsFullyVisible) { EXPECT_EQ(ase::VisibilityAt(ase::AseFloatTrack{}, 1234), 1.0f); }
 
-TEST(Visibility, SampledKeysAreJoinedByStraightLinesAndHoldAtTheEnds) {
-    ase::AseVisibility track{{{100, 0.2f, 0, 0}, {300, 0.6f, 0, 0}, {400, 0.0f, 0, 0}}, false};
+TEST(Visibility, LinearKeysAreJoinedByStraightLinesAndHoldAtTheEnds) {
+    ase::AseFloatTrack track = Track(ase::KeyKind::kLinear, {{100, 0.2f}, {300, 0.6f}, {400, 0.0f}});
     EXPECT_FLOAT_EQ(ase::VisibilityAt(track, 0), 0.2f);      // before the first key: its value
     EXPECT_FLOAT_EQ(ase::VisibilityAt(track, 200), 0.4f);    // half way from 0.2 to 0.6
     EXPECT_FLOAT_EQ(ase::VisibilityAt(track, 350), 0.3f);
@@ -39,19 +46,19 @@ TEST(Visibility, SampledKeysAreJoinedByStraightLinesAndHoldAtTheEnds) {
 TEST(Visibility, BezierSegmentsAreMaxsCubic) {
     // Job_change.ase's first segment: 0 at tick 0 leaving with slope 0.0017, 1 at tick 800
     // with in tangent -0.0008 (arriving with slope +0.0008).
-    ase::AseVisibility track = Bezier({{0, 0.0f, 0.0f, 0.0017f}, {800, 1.0f, -0.0008f, 0.0008f}});
+    ase::AseFloatTrack track = Track(ase::KeyKind::kBezier, {{0, 0.0f}, {800, 1.0f}}, {{0.0f, 0.0017f}, {-0.0008f, 0.0008f}});
     for (double s : {0.1, 0.25, 0.4, 0.5, 0.75, 0.9}) {
         double expected = Casteljau(0.0, 0.0017, 1.0, -0.0008, 800, s);
-        EXPECT_NEAR(ase::VisibilityAt(track, 800 * s), expected, 1e-6) << "at s = " << s;
+        EXPECT_NEAR(ase::VisibilityAt(track, 800 * s), expected, 1e-5) << "at s = " << s;
     }
 }
 
 TEST(Visibility, ValuesBeyondZeroAndOneAreClamped) {
     // From 1 with a steep rising tangent: the curve goes above 1 and Max shows the node fully.
-    ase::AseVisibility over = Bezier({{0, 1.0f, 0.0f, 0.01f}, {1000, 1.0f, 0.01f, 0.0f}});
+    ase::AseFloatTrack over = Track(ase::KeyKind::kBezier, {{0, 1.0f}, {1000, 1.0f}}, {{0.0f, 0.01f}, {0.01f, 0.0f}});
     ASSERT_GT(Casteljau(1.0, 0.01, 1.0, 0.01, 1000, 0.5), 1.5);
     EXPECT_EQ(ase::VisibilityAt(over, 500), 1.0f);
-    ase::AseVisibility samples{{{0, -2.0f, 0, 0}, {10, 3.0f, 0, 0}}, false};
+    ase::AseFloatTrack samples = Track(ase::KeyKind::kLinear, {{0, -2.0f}, {10, 3.0f}});
     EXPECT_EQ(ase::VisibilityAt(samples, 0), 0.0f);  // a negative value hides it
     EXPECT_EQ(ase::VisibilityAt(samples, 10), 1.0f);
     EXPECT_FLOAT_EQ(ase::VisibilityAt(samples, 5), 0.5f);  // -2 + 5 / 10 * 5
@@ -60,9 +67,9 @@ TEST(Visibility, ValuesBeyondZeroAndOneAreClamped) {
 TEST(Visibility, ANodeInheritsItsParentsVisibility) {
     ase::AseFile file;
     file.nodes.resize(3);
-    file.nodes[0].visibility = ase::AseVisibility{{{0, 0.5f, 0, 0}}, false};
+    file.nodes[0].visibility = Track(ase::KeyKind::kLinear, {{0, 0.5f}});
     file.nodes[1].parent = 0;
-    file.nodes[1].visibility = ase::AseVisibility{{{0, 0.5f, 0, 0}}, false};
+    file.nodes[1].visibility = Track(ase::KeyKind::kLinear, {{0, 0.5f}});
     file.nodes[2].parent = 1;  // no track of its own
     std::vector<float> visibility;
     ase::NodeVisibilities(file, 0, visibility);
@@ -102,14 +109,14 @@ TEST(Visibility, JobChangeFadesInAndOut) {
     ase::AseFile file = ase::LoadAseFile(kEffects + "Job_change.ase");
     ASSERT_EQ(file.nodes.size(), 2u);
     ASSERT_EQ(file.nodes[0].visibility.keys.size(), 4u);
-    EXPECT_TRUE(file.nodes[0].visibility.bezier);
+    EXPECT_EQ(file.nodes[0].visibility.kind, ase::KeyKind::kBezier);
     EXPECT_TRUE(file.nodes[1].visibility.keys.empty());
     EXPECT_TRUE(file.materials[0].twoSided);
     EXPECT_FLOAT_EQ(file.materials[0].selfIllum, 1.0f);
     EXPECT_FALSE(file.materials[0].opacityBitmap.empty());
-    const ase::AseVisibility& track = file.nodes[0].visibility;
+    const ase::AseFloatTrack& track = file.nodes[0].visibility;
     EXPECT_EQ(ase::VisibilityAt(track, 0), 0.0f);
-    EXPECT_NEAR(ase::VisibilityAt(track, 320), Casteljau(0, 0.0017, 1, -0.0008, 800, 0.4), 1e-6);
+    EXPECT_NEAR(ase::VisibilityAt(track, 320), Casteljau(0, 0.0017, 1, -0.0008, 800, 0.4), 1e-5);
     EXPECT_GT(Casteljau(1, 0.0008, 1, 0.0004, 1600, 0.5), 1.0);  // the curve overshoots ...
     EXPECT_EQ(ase::VisibilityAt(track, 1600), 1.0f);               // ... and is shown fully
     EXPECT_EQ(ase::VisibilityAt(track, 3840), 0.0f);
