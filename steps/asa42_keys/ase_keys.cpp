@@ -63,7 +63,7 @@ void AseParser::ReadKeyLines(const char* key, const std::function<void(int, Valu
 }
 
 // A Bezier key's tangents after its value: in, out (x, z, y like positions), then flags (read, ignored).
-AseKeyShape<glm::vec3> AseParser::ReadTangents(ValueScanner& values, KeyKind kind) {
+AseKeyShape<glm::vec3> AseParser::ReadShape(ValueScanner& values, KeyKind kind) {
     AseKeyShape<glm::vec3> shape;
     if (kind != KeyKind::kBezier) return shape;
     shape.in = ReadVector(values);
@@ -78,7 +78,7 @@ bool AseParser::ReadKeyedChannel(AseTrack& track, const std::string& line) {
         Restart(track.positionKind, c->kind, track.position, track.positionShape);
         ReadKeyLines(c->key, [&](int tick, ValueScanner& values) {
             track.position.push_back({tick, ReadVector(values)});
-            track.positionShape.push_back(ReadTangents(values, c->kind));
+            track.positionShape.push_back(ReadShape(values, c->kind));
         });
         KeepKind(track.positionKind, track.position);
     } else if (const Controller* r = Opened(line, kRotation); r && OpensBlock(reader_, line, r->block)) {
@@ -99,7 +99,7 @@ bool AseParser::ReadKeyedChannel(AseTrack& track, const std::string& line) {
         ReadKeyLines(k->key, [&](int tick, ValueScanner& values) {
             glm::vec3 factors = ReadVector(values);
             track.scale.push_back({tick, factors, ReadAxisAngle(values)});  // the axes are absolute
-            track.scaleShape.push_back(ReadTangents(values, k->kind));
+            track.scaleShape.push_back(ReadShape(values, k->kind));
         });
         KeepKind(track.scaleKind, track.scale);
     } else {

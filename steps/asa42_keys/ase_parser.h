@@ -78,7 +78,7 @@ private:
     void ReadScaleTrack(std::vector<AseScaleKey>& keys);
     // ase_keys.cpp (asa42)
     void ReadKeyLines(const char* key, const std::function<void(int, ValueScanner&)>& read);
-    AseKeyShape<glm::vec3> ReadTangents(ValueScanner& values, KeyKind kind);
+    AseKeyShape<glm::vec3> ReadShape(ValueScanner& values, KeyKind kind);
     bool ReadKeyedChannel(AseTrack& track, const std::string& line);
     void ReadFloatKey(AseFloatTrack& track, int tick, ValueScanner& values);
     void ReadFloatTrack(AseFloatTrack& track);  // from the line after its block's '{'

@@ -17,10 +17,9 @@ endforeach()
 add_printed(${STEP} print_tracks_keys --print-tracks ${keys_model})
 add_printed(${STEP} print_tracks_job_change --print-tracks ${effect3d}/Job_change.ase)
 # The first frame is the file's pose (the first keys are the NODE_TM), and the keys play without a jump.
-ase_test(NAME ${STEP}.check_keyed
-         COMMAND bash -c "for f in \"$@\"; do \"$0\" --check \"$f\" || exit 1; done" $<TARGET_FILE:${STEP}>
-                 ${keys_model} ${effect3d}/Job_change.ase)
-set_tests_properties(${STEP}.check_keyed PROPERTIES LABELS "oracle")
+ase_test(NAME ${STEP}.check_keys COMMAND $<TARGET_FILE:${STEP}> --check ${keys_model})
+ase_test(NAME ${STEP}.check_job_change COMMAND $<TARGET_FILE:${STEP}> --check ${effect3d}/Job_change.ase)
+set_tests_properties(${STEP}.check_keys ${STEP}.check_job_change PROPERTIES LABELS "oracle")
 ase_test(NAME ${STEP}.keys_continuity
          COMMAND python3 ${TESTS_DIR}/continuity.py $<TARGET_FILE:${STEP}> ${keys_model} 0 100)
 ase_test(NAME ${STEP}.job_change_continuity

@@ -67,10 +67,43 @@ glm::vec3 KeyedPosition(const AseTrack& track, double tick) {
     return SplineAt(track.positionKind, track.position, track.positionShape, SpanAt(track.position, tick),
                     [](const AsePosKey& key) { return key.position; });
 }
+// asa43 (section 4.3): log and exp of unit quaternions: the axis times the half angle, and back.
+glm::vec3 LogOf(const glm::quat& q) {
+    glm::vec3 v(q.x, q.y, q.z);
+    float sine = glm::length(v);
+    return sine < 1e-12f ? glm::vec3(0) : v / sine * std::atan2(sine, q.w);
+}
+glm::quat ExpOf(const glm::vec3& v) {
+    float half = glm::length(v);
+    if (half < 1e-12f) return glm::quat(1, 0, 0, 0);
+    glm::vec3 axis = v / half * std::sin(half);
+    return glm::quat(std::cos(half), axis.x, axis.y, axis.z);
+}
+
+// asa43: TCB rotations, Shoemake's squad with Kochanek-Bartels's weights on the keys' log chords.
+// Key j's inner point on its outgoing (a) or incoming (b) side; each key is on its neighbour's side.
+glm::quat InnerPoint(const std::vector<AseRotKey>& keys, const std::vector<AseTcb>& tcb, std::size_t j, bool outgoing) {
+    const std::size_t n = keys.size() - 1;
+    auto chord = [&](std::size_t k) { return LogOf(glm::inverse(keys[k].rotation) * keys[k + 1].rotation); };
+    if (j == 0) return keys[0].rotation * ExpOf(-tcb[0].tension * chord(0) / 2.0f);
+    if (j == n) return keys[n].rotation * ExpOf(tcb[n].tension * chord(n - 1) / 2.0f);
+    glm::vec3 in, out, gp = chord(j - 1), gn = chord(j);
+    KbTangents(tcb[j], gp, gn, double(keys[j].tick) - keys[j - 1].tick, double(keys[j + 1].tick) - keys[j].tick, in, out);
+    return keys[j].rotation * ExpOf(outgoing ? (out - gn) / 2.0f : (gp - in) / 2.0f);
+}
+
 glm::quat KeyedRotation(const AseTrack& track, double tick) {
     KeySpan span = SpanAt(track.rotation, tick);
     const std::vector<AseRotKey>& keys = track.rotation;
     if (span.u <= 0) return keys[span.i].rotation;
+    if (track.rotationKind == KeyKind::kTcb && track.rotationTcb.size() == keys.size()) {
+        const std::size_t i = span.i;
+        const std::vector<AseTcb>& tcb = track.rotationTcb;
+        float s = float(Ease(span.u, tcb[i].easeOut, tcb[i + 1].easeIn));
+        glm::quat outer = glm::mix(keys[i].rotation, keys[i + 1].rotation, s);  // glm::mix: slerp with no flip
+        glm::quat inner = glm::mix(InnerPoint(keys, tcb, i, true), InnerPoint(keys, tcb, i + 1, false), s);
+        return glm::normalize(glm::mix(outer, inner, 2 * s * (1 - s)));
+    }
     return Slerp(keys[span.i].rotation, keys[span.i + 1].rotation, span.u);
 }
 AseScaleKey KeyedScale(const AseTrack& track, double tick) {

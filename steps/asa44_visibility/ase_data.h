@@ -87,11 +87,17 @@ struct AseScaleKey {
 // asa42 (section 4.2): how a channel goes from key to key. Sampled: asa24's samples, asa26's
 // interpolation. Key-framed (Max's controllers, "Force Sample" off): linear, Bezier (tangents), TCB.
 enum class KeyKind { kSampled, kLinear, kBezier, kTcb };
+// asa43 (section 4.3): a TCB key's tension, continuity and bias (-1 to 1; Max's "25" is 0), and
+// its ease in and ease out (0 to 1): Kochanek and Bartels's parameters (ITCBKey in Max's SDK).
+struct AseTcb {
+    float tension = 0, continuity = 0, bias = 0, easeIn = 0, easeOut = 0;
+};
 // asa42: a key-framed key's shape. Bezier: the tangents in units a tick (`in` points back
-// from the key), read x, z, y like the values.
+// from the key), read x, z, y like the values. asa43: TCB's parameters.
 template <class V>
 struct AseKeyShape {
     V in{}, out{};
+    AseTcb tcb;
 };
 struct AseTrack {
     std::vector<AsePosKey> position;   // *CONTROL_POS_TRACK, or the keys of a position controller
@@ -101,6 +107,7 @@ struct AseTrack {
     // asa42: each channel's kind, and a key-framed channel's shapes (one a key).
     KeyKind positionKind = KeyKind::kSampled, rotationKind = KeyKind::kSampled, scaleKind = KeyKind::kSampled;
     std::vector<AseKeyShape<glm::vec3>> positionShape, scaleShape;
+    std::vector<AseTcb> rotationTcb;  // asa43: a key-framed rotation's (Max writes no rotation tangents)
     bool KeyFramed() const {
         return positionKind != KeyKind::kSampled || rotationKind != KeyKind::kSampled || scaleKind != KeyKind::kSampled;
     }

@@ -19,10 +19,10 @@ AseTrack AseParser::ReadTmAnimation(std::string& name) {
         else if (OpensBlock(reader_, line, "*CONTROL_POS_TRACK")) ReadPositionTrack(track.position);
         else if (OpensBlock(reader_, line, "*CONTROL_ROT_TRACK")) ReadRotationTrack(track.rotation);
         else if (OpensBlock(reader_, line, "*CONTROL_SCALE_TRACK")) ReadScaleTrack(track.scale);
-        else if (ReadKeyedChannel(track, line)) continue;  // asa42 (section 4.2): linear and Bezier keys
+        else if (ReadKeyedChannel(track, line)) continue;  // asa42 (section 4.2): linear and Bezier keys; asa43: TCB
         else if (!line.empty() && line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
-            // asa42: TCB controllers are not read yet (asa43 reads them).
-            Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled, linear and Bezier tracks are); \"" +
+            // asa43: any other controller (Max's noise, expression, list, ...) is not read.
+            Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled, linear, Bezier and TCB tracks are); \"" +
                                                      name + "\" keeps the static value for it");
             SkipBlockIfOpened(reader_, line);
         } else {

@@ -1,9 +1,9 @@
-// asa42_keys - section 4.2: key-framed tracks. With "Force Sample" off Max writes a channel's keys
-// (linear, Bezier; TCB in asa43) instead of samples: ase_keys.cpp reads them, and each channel
-// plays by its own kind (key_spline.h, animation.cpp). Before it, asa38 (section 3.8): the binary
-// file read, which holds samples only (a model with keys is not written).
+// asa43_tcb - section 4.3: TCB keys. Max's default controllers are TCB: a key's tension, continuity,
+// bias and ease shape the curve through it (Kochanek and Bartels), and rotations follow Shoemake's
+// quaternion spline. ase_keys.cpp reads them; key_spline.h and animation.cpp play them. Before it,
+// asa42 (section 4.2): linear and Bezier keys.
 //
-//   asa42_keys [MODEL] [--frame F] [--print-tracks] [--print-world FRAME] [--write FILE.asb] [--headless] ...
+//   asa43_tcb [MODEL] [--frame F] [--print-tracks] [--print-world FRAME] [--write FILE.asb] [--headless] ...
 #include <cstdint>
 #include <cstdio>
 #include <memory>

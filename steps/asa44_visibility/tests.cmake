@@ -30,4 +30,4 @@ set(effects ${CORPUS}/bear1704-KGCA_C-/DX11Project/PDxProjects/PTool/Effect/Effe
 foreach(frame 0 2 10 30)
   add_snapshot(${STEP} job_change_frame${frame} ${effects}/Job_change.ase --frame ${frame})
 endforeach()
-add_snapshot(${STEP} effect_1111 ${effects}/1111.ASE)
+add_snapshot(${STEP} effect_1111_frame20 ${effects}/1111.ASE --frame 20)
