@@ -6,6 +6,9 @@
 add_same_picture(${STEP} asa35_light default ${ASE_MODELS_DIR}/asa00_teapot.ASE)
 add_same_picture(${STEP} asa36_instance crowd25_time0.5 ${ASE_MODELS_DIR}/asa00_robot_arm.ASE --instances 25 --time 0.5)
 add_same_picture(${STEP} asa31_submaterial default ${ASE_MODELS_DIR}/asa00_submaterial.ASE --flat)
+# assimp's TestFormatDetection crowd: its transparent box, now drawn instance by instance and
+# sorted, still gives asa36's picture.
+add_same_picture(${STEP} asa36_instance crowd4_transparent --instances 4 --phase-zero ${CORPUS}/assimp/test/models/ASE/TestFormatDetection)
 # asa44: the lesson model (default.png: frame 0, the Ghost shown); the Ghost fading (frame 25,
 # visibility 0.65) and hidden (frame 100); flat (key N) the self-illuminated box stays unshaded.
 add_snapshot(${STEP} ghost_fading_frame25 --frame 25)
