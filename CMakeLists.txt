@@ -91,6 +91,10 @@ function(add_step name)
     target_link_libraries(${name}_lesson PUBLIC ase_common_viewer)
     set_property(TARGET ${name} PROPERTY ASE_STEP_KIND viewer)
   endif()
+  # A step that needs a library of its own links it in its libraries.cmake (asa45: libsquish).
+  if(EXISTS ${CMAKE_SOURCE_DIR}/steps/${name}/libraries.cmake)
+    include(${CMAKE_SOURCE_DIR}/steps/${name}/libraries.cmake)
+  endif()
   set(ASE_STEPS ${ASE_STEPS} ${name} CACHE INTERNAL "")
 endfunction()
 

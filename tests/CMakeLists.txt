@@ -148,6 +148,9 @@ foreach(step IN LISTS ASE_STEPS)
   if(number GREATER_EQUAL 36)
     list(APPEND unit_sources unit/instance_test.cpp)  # asa36 (section 3.6): instances of an original
   endif()
+  if(number GREATER_EQUAL 45)
+    list(APPEND unit_sources unit/dds_test.cpp)  # asa45: the DDS reader, its decode, the bitmap's other names
+  endif()
   add_executable(unit_${step} ${unit_sources})
   target_compile_definitions(unit_${step} PRIVATE ASE_STEP_NUMBER=${number} ASE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              ASE_CORPUS_DIR="${ASE_CORPUS_DIR}")
