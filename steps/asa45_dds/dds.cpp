@@ -3,6 +3,7 @@
 #include "dds.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iterator>
 
@@ -119,9 +120,11 @@ bool LoadDdsFile(const std::string& path, DdsImage& image, std::string& why) {
 }
 
 bool LooksLikeDds(const std::string& path) {
+    std::string end = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+    for (char& c : end) c = char(std::tolower((unsigned char)c));
     char magic[4] = {};
     std::ifstream in(path, std::ios::binary);
-    return in.read(magic, 4) && std::string(magic, 4) == "DDS ";
+    return end == ".dds" || (in.read(magic, 4) && std::string(magic, 4) == "DDS ");
 }
 
 std::vector<unsigned char> DecodeDdsLevel(const DdsImage& image, std::size_t level) {

@@ -30,7 +30,7 @@ struct DdsImage {
 bool ReadDds(std::vector<unsigned char> bytes, DdsImage& image, std::string& why);
 // Reads the file at `path` (at most 256 MB) and then ReadDds.
 bool LoadDdsFile(const std::string& path, DdsImage& image, std::string& why);
-// Does the file start "DDS "? (A .dds that does not is refused by ReadDds.)
+// Is it a DDS file: named .dds, or starting "DDS "? (A .dds that does not start so is refused by ReadDds.)
 bool LooksLikeDds(const std::string& path);
 // Mip level `level` decoded to RGBA8, top row first (DXT through libsquish's DecompressImage);
 // empty where this build has no decoder (the web build has no libsquish).

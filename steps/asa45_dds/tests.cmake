@@ -33,3 +33,6 @@ ase_test(NAME ${STEP}.bitmap_other_names
          COMMAND bash ${TESTS_DIR}/dds_names.sh $<TARGET_FILE:${STEP}> $<TARGET_FILE:image_compare> ${ASE_MODELS_DIR}
                  ${GOLDEN_DIR}/${STEP}/default.png ${OUT_DIR}/${STEP}/names)
 set_tests_properties(${STEP}.bitmap_other_names PROPERTIES LABELS "snapshot")
+
+# The broken DDS files of tests/malformed/ (cases dds_*): each warning says what is wrong.
+ase_test(NAME ${STEP}.broken_dds_say_why COMMAND bash ${TESTS_DIR}/dds_broken.sh $<TARGET_FILE:${STEP}> ${TESTS_DIR}/malformed)
