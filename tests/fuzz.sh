@@ -6,7 +6,7 @@
 #                                             SECONDS (default 1) of fuzzing a target
 #
 # Kinds: reader (every step), mesh (asa03 on), create (asa06 on), anim (asa25 on),
-# binary (asa38 on).
+# binary (asa38 on), dds (asa45 on).
 # STEP: a step's name or its start (asa26, asa2), "all" or nothing for every step.
 # The seeds are made at run time in build-fuzz/fuzz/seeds/ (never committed: some
 # are other people's files): models/*.ASE, tests/malformed/*.ASE and the files under
@@ -43,6 +43,7 @@ for dir in $(ls -d steps/"$step"*/ 2> /dev/null | sort); do
   [ $number -ge 6 ] && targets+=("fuzz_create_$name")
   [ $number -ge 25 ] && targets+=("fuzz_anim_$name")
   [ $number -ge 38 ] && targets+=("fuzz_binary_$name")
+  [ $number -ge 45 ] && targets+=("fuzz_dds_$name")
 done
 [ ${#targets[@]} -gt 0 ] || { echo "fuzz.sh: no step matches '$step'" >&2; exit 2; }
 start=$SECONDS
@@ -53,7 +54,7 @@ echo "fuzz.sh: built ${#targets[@]} targets in $((SECONDS - start)) s"
 # The seeds, made afresh: a file's path, slashes as '_', is its name.
 rm -rf "$work/seeds"
 mkdir -p "$work/seeds" "$work/logs" "$work/findings"
-for f in models/*.ASE tests/malformed/*.ASE; do cp "$f" "$work/seeds/${f//\//_}"; done
+for f in models/*.ASE tests/malformed/*.ASE models/*.dds tests/malformed/*.dds; do cp "$f" "$work/seeds/${f//\//_}"; done
 # Binary files (section 3.1): the malformed corpus's valid one and its broken copies, and
 # the models written by asa38 when the default build has it (tests/run.sh builds it).
 python3 tests/malformed/make_binary_cases.py "$work/seeds/binary" > /dev/null

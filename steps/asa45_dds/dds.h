@@ -1,41 +1,55 @@
-// dds.h - asa45: DDS textures, Direct3D's own texture file (D3DXCreateTextureFromFile opens it).
-// A DDS file is "DDS ", a 124-byte DDS_HEADER with its pixel format, then the pixels of each mip
-// level, largest first: DXT1, DXT3 or DXT5 blocks of 4x4 pixels, or uncompressed 24- or 32-bit
-// pixels. ReadDds checks every size and offset against the file before it is used.
+// dds.h - asa45: DDS, Direct3D's own texture file: "DDS ", a 124-byte DDS_HEADER with its pixel
+// format, then each mip level, largest first: DXT1, DXT3 or DXT5 blocks of 4x4 pixels, or 24- or 32-bit pixels.
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
 #include <vector>
+#include "common/gl.h"
+#include "common/texture.h"
 
 namespace ase {
 
 enum class DdsFormat { kDxt1, kDxt3, kDxt5, kUncompressed };
 
-struct DdsLevel {
-    int width = 0, height = 0;
-    std::size_t offset = 0, size = 0;  // where its bytes are in DdsImage::bytes
-};
+struct DdsLevel { int width = 0, height = 0; std::size_t offset = 0, size = 0; };  // its bytes: DdsImage::bytes[offset, +size)
 
 struct DdsImage {
     DdsFormat format = DdsFormat::kUncompressed;
-    int bytesPerPixel = 0;              // uncompressed: 3 or 4
+    std::string name;                    // "DXT1", "DXT3", "DXT5", "BGRA 32-bit", "RGB 24-bit", ...
+    int bytesPerPixel = 0;               // uncompressed: 3 or 4
     int channelByte[4] = {0, 0, 0, -1};  // uncompressed: the byte of R, G, B, A in a pixel (-1: A is 255)
-    std::vector<unsigned char> bytes;   // the whole file
-    std::vector<DdsLevel> levels;       // mip level 0 (the image) first
+    std::vector<unsigned char> bytes;    // the whole file
+    std::vector<DdsLevel> levels;        // level 0 (the image) first
 };
 
-// Reads `bytes` (a whole .dds file) into `image`; false with the reason in `why`.
+// `bytes` (a whole .dds file) into `image`; false, with the reason in `why`, for a file it cannot use.
 bool ReadDds(std::vector<unsigned char> bytes, DdsImage& image, std::string& why);
-// Reads the file at `path` (at most 256 MB) and then ReadDds.
-bool LoadDdsFile(const std::string& path, DdsImage& image, std::string& why);
-// Is it a DDS file: named .dds, or starting "DDS "? (A .dds that does not start so is refused by ReadDds.)
-bool LooksLikeDds(const std::string& path);
-// Mip level `level` decoded to RGBA8, top row first (DXT through libsquish's DecompressImage);
-// empty where this build has no decoder (the web build has no libsquish).
+bool LoadDdsFile(const std::string& path, DdsImage& image, std::string& why);  // at most 256 MB
+// Level `level` as RGBA8, top row first (DXT by libsquish); empty in the web build, which has no libsquish.
 std::vector<unsigned char> DecodeDdsLevel(const DdsImage& image, std::size_t level);
-// "DXT1", "DXT3", "DXT5" or "RGBA 32-bit", "BGR 24-bit", ...
-std::string DdsFormatName(const DdsImage& image);
+
+// A DDS file as a GL texture (dds_texture.cpp): its DXT blocks as they are where the context reads
+// S3TC, decoded to RGBA elsewhere; where neither can be done (a browser without S3TC), a checker.
+class DdsTexture {
+public:
+    ~DdsTexture();  // (no copies: Texture has none)
+    // Reads and checks `path`; the upload waits for the first draw (`where`, `line`: for a warning then).
+    bool Load(const std::string& path, const std::string& where, int line, std::string& why);
+    GLuint Id() const;  // uploaded on the first call (needs the GL context), which prints what it cost
+
+    static bool forceDecode;       // --decode-dds: decode even where the context reads S3TC
+private:
+    void Upload() const;
+    mutable DdsImage image_;  // until uploaded
+    std::string path_, where_;
+    int line_ = 0;
+    mutable GLuint id_ = 0;
+    mutable Texture checker_;
+};
+
+// FindBitmap, then a missing *BITMAP in another form: a DOS 8.3 name ("CIR_BL~1.DDS") expanded beside
+// the model, or another image extension (box.bmp -> box.dds); `used` says which ("" for neither).
+BitmapSearch FindBitmapAnyForm(const std::string& aseFile, const std::string& bitmapPath, std::string& used);
 
 }  // namespace ase

@@ -1,8 +1,7 @@
 // asa45_dds - DDS textures, Direct3D's own texture file: read by dds.cpp (every size and offset
 // checked), uploaded as DXT blocks where the GPU reads them (dds_texture.cpp), decoded otherwise.
 //
-//   asa45_dds MODEL.ASE [--decode-dds] [--dds-stats] [--instances N] [--flat] [--print-...] [--headless] ...
-#include <chrono>
+//   asa45_dds MODEL.ASE [--decode-dds] [--instances N] [--flat] [--print-...] [--headless] ...
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -12,7 +11,7 @@
 #include "animation.h"
 #include "ase_data.h"
 #include "binary_format.h"
-#include "dds_texture.h"
+#include "dds.h"
 #include "instance.h"
 #include "common/app.h"
 #include "common/options.h"
@@ -62,9 +61,7 @@ public:
 
     // --- Init: the creation function loads the model --------------------------
     void Init(ase::Context& context) override {
-        initStart_ = std::chrono::steady_clock::now();  // asa45: for --dds-stats
-        ase::DdsTexture::forceDecode = context.HasOption("--decode-dds");
-        ddsStats_ = context.HasOption("--dds-stats");
+        ase::DdsTexture::forceDecode = context.HasOption("--decode-dds");  // asa45
         // asa36 (section 3.6): the original loaded once, shown as a crowd of instances (one by default).
         ase::CrowdOptions crowd;
         if (context.HasOption("--instances")) {
@@ -94,7 +91,6 @@ public:
         renderer_.BeginScene(frame);
         model_->Render(renderer_);
         renderer_.EndScene();
-        if (ddsStats_) PrintDdsStats();
     }
     // asa33: key N switches between the lit shading and the flat one of the earlier steps.
     void OnKey(char key) override {
@@ -110,17 +106,6 @@ public:
     }
 
 private:
-    // asa45: what the DDS textures cost, after the first picture is drawn (glFinish).
-    void PrintDdsStats() {
-        glFinish();
-        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - initStart_).count();
-        const ase::DdsUploadStats& s = ase::DdsTexture::stats;
-        std::printf("DDS: %d textures (%d compressed, %d decoded), %zu bytes uploaded in %.1f ms; first picture %.1f ms after Init began\n",
-                    s.textures, s.compressed, s.textures - s.compressed, s.bytes, s.milliseconds, ms);
-        ddsStats_ = false;  // once
-    }
-    std::chrono::steady_clock::time_point initStart_;
-    bool ddsStats_ = false;
     std::unique_ptr<ase::IModel> model_;
     ase::Renderer renderer_;
     ase::Crowd* crowd_ = nullptr;  // model_, as the crowd it is
@@ -146,8 +131,7 @@ int main(int argc, char** argv) {
                                                               {"--flat", "", "flat shading, as before asa33 (section 3.3) (key N in the window)"},
                                                               {"--compare-normals", "", "compare the file's normals with the smoothing groups'; exit 0 or 1"},
                                                               {"--print-lights", "", "print the file's lights and exit"},
-                                                              {"--decode-dds", "", "decode DDS textures to RGBA even where the GPU reads DXT"},
-                                                              {"--dds-stats", "", "print the DDS textures' bytes and times after the first picture"}}};
+                                                              {"--decode-dds", "", "decode DDS textures to RGBA even where the GPU reads DXT"}}};
     step.keys = {{'N', "lit or flat shading (asa33, section 3.3)"}};
     step.timeline = true;  // asa23 (section 2.2): the scene has frames
     return ase::RunViewer(argc, argv, step, lesson);

@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
-#include "bitmap_names.h"
 #include "common/error.h"
 
 namespace ase {
@@ -53,14 +53,17 @@ void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
             if (search.found.empty() && !file.textSource.empty()) search = FindBitmapAnyForm(file.textSource, material.bitmap, used);
             if (!used.empty()) Warn(path, material.bitmapLine, "bitmap \"" + material.bitmap + "\" is not there; using " + search.found + " (" + used + ")");
             std::string why;
-            bool dds = !search.found.empty() && LooksLikeDds(search.found);  // asa45: a DDS file
+            std::string extension = std::filesystem::path(search.found).extension().string();
+            bool dds = extension == ".dds" || extension == ".DDS";  // asa45: a DDS file
+            if (dds) dds_[i][k] = std::make_unique<DdsTexture>();
             if (search.found.empty()) {
                 why = "not found (looked for " + search.searched + ")";
-            } else if (dds ? dds_[i][k].Load(search.found, path, material.bitmapLine, why) : texture.Load(search.found, why)) {
+            } else if (dds ? dds_[i][k]->Load(search.found, path, material.bitmapLine, why) : texture.Load(search.found, why)) {
                 std::printf("bitmap \"%s\" is %s\n", material.bitmap.c_str(), search.found.c_str());
                 continue;
             } else {
                 why = "(found as " + search.found + ") cannot be used: " + why;
+                dds_[i][k].reset();
             }
             Warn(path, material.bitmapLine, "bitmap \"" + material.bitmap + "\" " + why + "; showing a checker instead");
             texture.MakeChecker();
@@ -100,7 +103,7 @@ void MaterialDraw::GroupFaces(const AseFile& file, const AseMesh& mesh, std::vec
         std::size_t ref = std::size_t(mesh.materialRef);
         const Texture* texture = ref < textures_.size() && k < textures_[ref].size() ? &textures_[ref][k] : nullptr;
         if (!mesh.tfaces.empty() && texture != nullptr && !texture->Empty()) surface.texture = texture;
-        if (!mesh.tfaces.empty() && ref < dds_.size() && k < dds_[ref].size() && !dds_[ref][k].Empty()) surface.ddsTexture = &dds_[ref][k];
+        if (!mesh.tfaces.empty() && ref < dds_.size() && k < dds_[ref].size()) surface.ddsTexture = dds_[ref][k].get();
         surface.uvTransform = UvTransform(material.uv);
         surface.hasVertexColors = !mesh.cfaces.empty();
         surface.opacity = 1.0f - material.transparency;

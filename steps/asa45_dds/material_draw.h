@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@
 #include "ase_data.h"
 #include "renderer.h"
 #include "common/texture.h"
-#include "dds_texture.h"
+#include "dds.h"
 
 namespace ase {
 
@@ -43,7 +44,7 @@ public:
 
 private:
     std::vector<std::vector<Texture>> textures_;  // [material][sub-material], one for a Standard material
-    std::vector<std::vector<DdsTexture>> dds_;    // asa45: the same, for a DDS file
+    std::vector<std::vector<std::unique_ptr<DdsTexture>>> dds_;  // asa45: the same, for a DDS file
     std::vector<std::vector<Surface>> ranges_;    // [geometry][range]
 };
 

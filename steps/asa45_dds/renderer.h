@@ -15,7 +15,7 @@
 #include "common/gl.h"
 #include "gpu_mesh.h"
 #include "common/texture.h"
-#include "dds_texture.h"
+#include "dds.h"
 
 namespace ase {
 

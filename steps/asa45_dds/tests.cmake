@@ -21,11 +21,11 @@ endfunction()
 add_decoded_same_picture(default)
 add_decoded_same_picture(job_change ${job_change})
 
-# What each way gives GL for Job_change's 128x256 DXT3 texture (one level): its 32768 bytes of
-# blocks (16 bytes per 4x4 pixels), or 128 * 256 * 4 = 131072 bytes of RGBA.
+# What each way gives GL for Job_change's 256x128 DXT3 texture (one level): its 32768 bytes of
+# blocks (16 bytes per 4x4 pixels), or 256 * 128 * 4 = 131072 bytes of RGBA.
 ase_test(NAME ${STEP}.upload_bytes
-         COMMAND bash -c "\"$1\" \"$2\" --headless --size 64x64 --screenshot \"$3/c.png\" --dds-stats | grep -q '1 textures (1 compressed, 0 decoded), 32768 bytes uploaded' &&
-                          \"$1\" \"$2\" --headless --size 64x64 --screenshot \"$3/d.png\" --dds-stats --decode-dds | grep -q '1 textures (0 compressed, 1 decoded), 131072 bytes uploaded'"
+         COMMAND bash -c "\"$1\" \"$2\" --headless --size 64x64 --screenshot \"$3/c.png\" | grep -q 'jobchange.dds: DXT3 256x128, mip levels 1, 32768 bytes to GL as DXT blocks' &&
+                          \"$1\" \"$2\" --headless --size 64x64 --screenshot \"$3/d.png\" --decode-dds | grep -q 'jobchange.dds: DXT3 256x128, mip levels 1, 131072 bytes to GL as RGBA pixels'"
                  upload-bytes $<TARGET_FILE:${STEP}> ${job_change} ${OUT_DIR})
 
 # A *BITMAP in another form: another extension, a DOS 8.3 name (tests/dds_names.sh).

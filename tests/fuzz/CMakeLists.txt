@@ -6,6 +6,7 @@
 #   fuzz_anim_STEP    asa25 on     LoadAseFile, then Animator::Evaluate at several ticks
 #   fuzz_binary_STEP  asa38 on     LoadBinaryFile; a text input: written as binary, read back
 #   fuzz_create_STEP  asa06 on     CreateModel: textures, render arrays, camera box, FrameMove
+#   fuzz_dds_STEP     asa45 on     ReadDds on any bytes; a file it takes, every level decoded
 # tests/fuzz.sh runs them; docs/fuzzing.md says how and what they found.
 set(ASE_FUZZ_TARGETS "" CACHE INTERNAL "")
 function(add_fuzz_target kind step number)
@@ -33,6 +34,9 @@ foreach(step IN LISTS ASE_STEPS)
   endif()
   if(number GREATER_EQUAL 38)
     add_fuzz_target(binary ${step} ${number})
+  endif()
+  if(number GREATER_EQUAL 45)
+    add_fuzz_target(dds ${step} ${number})
   endif()
 endforeach()
 # `cmake --build build-fuzz --target fuzz` builds them all.

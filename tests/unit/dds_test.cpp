@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bitmap_names.h"
 #include "dds.h"
 
 namespace {
@@ -51,10 +50,10 @@ TEST(Dds, EveryFormatHasTheFullMipChain) {
         for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(image.levels[i].width, 64 >> i) << name;
         EXPECT_EQ(image.levels.back().offset + image.levels.back().size, image.bytes.size()) << name;  // nothing left over
     }
-    EXPECT_EQ(ase::DdsFormatName(Read("asa45_dxt3.dds")), "DXT3");
-    EXPECT_EQ(ase::DdsFormatName(Read("asa45_bgra32.dds")), "BGRA 32-bit");
-    EXPECT_EQ(ase::DdsFormatName(Read("asa45_rgba32.dds")), "RGBA 32-bit");
-    EXPECT_EQ(ase::DdsFormatName(Read("asa45_bgr24.dds")), "BGR 24-bit");
+    EXPECT_EQ(Read("asa45_dxt3.dds").name, "DXT3");
+    EXPECT_EQ(Read("asa45_bgra32.dds").name, "BGRA 32-bit");
+    EXPECT_EQ(Read("asa45_rgba32.dds").name, "RGBA 32-bit");
+    EXPECT_EQ(Read("asa45_bgr24.dds").name, "BGR 24-bit");
 }
 
 // The uncompressed level 0 is the orientation image (256x256, read by stb_image) averaged over
@@ -160,16 +159,18 @@ TEST(Dds, ShortNamesExpandAgainstTheFolder) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     for (const char* name : {"cir_blue flame.dds", "cir_blast.dds", "cir_blast.tga", "other.dds"}) std::ofstream(dir / name) << "x";
-    EXPECT_EQ(std::filesystem::path(ase::ExpandShortName(dir.string(), "CIR_BL~1.DDS")).filename(), "cir_blast.dds");
-    EXPECT_EQ(std::filesystem::path(ase::ExpandShortName(dir.string(), "cir_bl~2.dds")).filename(), "cir_blue flame.dds");
-    EXPECT_EQ(ase::ExpandShortName(dir.string(), "CIR_BL~3.DDS"), "");
-    EXPECT_EQ(ase::ExpandShortName(dir.string(), "CIR_BL~0.DDS"), "");
-    EXPECT_EQ(ase::ExpandShortName(dir.string(), "cir_blast.dds"), "");  // not a short name
-    EXPECT_EQ(ase::ExpandShortName(dir.string(), "~1.DDS"), "");
-    std::string used;
-    ase::BitmapSearch search = ase::FindBitmapAnyForm((dir / "model.ASE").string(), "D:\\maps\\other.bmp", used);
-    EXPECT_EQ(std::filesystem::path(search.found).filename(), "other.dds");
+    std::string model = (dir / "model.ASE").string(), used;
+    auto found = [&](const char* bitmap) { return std::filesystem::path(ase::FindBitmapAnyForm(model, bitmap, used).found).filename().string(); };
+    EXPECT_EQ(found("CIR_BL~1.DDS"), "cir_blast.dds");  // the first in name order: "cir_blast" < "cir_blue flame"
+    EXPECT_EQ(used, "the DOS short name expanded");
+    EXPECT_EQ(found("D:\\fx\\cir_bl~2.dds"), "cir_blue flame.dds");
+    EXPECT_EQ(found("CIR_BL~3.DDS"), "");
+    EXPECT_EQ(found("CIR_BL~0.DDS"), "");
+    EXPECT_EQ(found("~1.DDS"), "");
+    EXPECT_EQ(found("CIR_BL~1.BMP"), "");  // no cir_bl*.bmp; and no CIR_BL~1 under another extension
+    EXPECT_EQ(found("cir_blast.bmp"), "cir_blast.dds");  // .dds comes before .tga
     EXPECT_EQ(used, "the same name as .dds");
+    EXPECT_EQ(found("D:\\maps\\other.bmp"), "other.dds");
     std::filesystem::remove_all(dir);
 }
 
