@@ -67,6 +67,8 @@ foreach(patch IN LISTS exercise_patches)
   else()
     target_link_libraries(${step}_exercise PRIVATE ase_common_viewer)
   endif()
+  # And what the step's libraries.cmake links (asa45 on: libsquish).
+  target_link_libraries(${step}_exercise PRIVATE "$<TARGET_PROPERTY:${step}_lesson,INTERFACE_LINK_LIBRARIES>")
   set_target_properties(${step}_exercise PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/exercises/bin)
   ase_test(NAME exercise.${step}
            COMMAND bash ${TESTS_DIR}/exercise.sh ${CMAKE_SOURCE_DIR}/docs/exercises/${step}.check.sh
