@@ -1,5 +1,4 @@
-// dds.cpp - asa45: the DDS reader. Each field is read at a checked offset (U32), each mip level's
-// size is computed in 64 bits and checked against the file before the level is kept.
+// dds.cpp - asa45: the DDS reader; each level's size in 64 bits, checked against the file before it is kept.
 #include "dds.h"
 #include <algorithm>
 #include <cstdint>
@@ -10,7 +9,6 @@
 
 namespace ase {
 namespace {
-
 std::uint32_t U32(const std::vector<unsigned char>& b, std::size_t at) {  // little-endian; at + 4 <= 128
     return std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 | std::uint32_t(b[at + 2]) << 16 | std::uint32_t(b[at + 3]) << 24;
 }
@@ -52,7 +50,6 @@ std::uint64_t LevelSize(const DdsImage& image, std::uint64_t w, std::uint64_t h)
     if (image.format == DdsFormat::kUncompressed) return w * h * std::uint64_t(image.bytesPerPixel);
     return ((w + 3) / 4) * ((h + 3) / 4) * (image.format == DdsFormat::kDxt1 ? 8 : 16);
 }
-
 }  // namespace
 
 bool ReadDds(std::vector<unsigned char> bytes, DdsImage& image, std::string& why) {

@@ -11,9 +11,7 @@
 namespace ase {
 
 enum class DdsFormat { kDxt1, kDxt3, kDxt5, kUncompressed };
-
 struct DdsLevel { int width = 0, height = 0; std::size_t offset = 0, size = 0; };  // its bytes: DdsImage::bytes[offset, +size)
-
 struct DdsImage {
     DdsFormat format = DdsFormat::kUncompressed;
     std::string name;                    // "DXT1", "DXT3", "DXT5", "BGRA 32-bit", "RGB 24-bit", ...
@@ -48,8 +46,7 @@ private:
     mutable Texture checker_;
 };
 
-// FindBitmap, then a missing *BITMAP in another form: a DOS 8.3 name ("CIR_BL~1.DDS") expanded beside
-// the model, or another image extension (box.bmp -> box.dds); `used` says which ("" for neither).
+// FindBitmap, then a DOS 8.3 name ("CIR_BL~1.DDS") expanded or another extension; `used` says which.
 BitmapSearch FindBitmapAnyForm(const std::string& aseFile, const std::string& bitmapPath, std::string& used);
 
 }  // namespace ase

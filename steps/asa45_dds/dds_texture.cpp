@@ -8,15 +8,12 @@
 #include "dds.h"
 
 namespace ase {
-
 bool DdsTexture::forceDecode = false;
 DdsTexture::~DdsTexture() { if (id_) glDeleteTextures(1, &id_); }  // (--load-only has no GL)
-
 bool DdsTexture::Load(const std::string& path, const std::string& where, int line, std::string& why) {
     path_ = path, where_ = where, line_ = line;
     return LoadDdsFile(path, image_, why);
 }
-
 static bool ContextHasS3tc() {  // GL_EXT_texture_compression_s3tc, or WebGL's WEBGL_compressed_texture_s3tc
     GLint count = 0;
     glGetIntegerv(GL_NUM_EXTENSIONS, &count);
@@ -26,13 +23,11 @@ static bool ContextHasS3tc() {  // GL_EXT_texture_compression_s3tc, or WebGL's W
     }
     return false;
 }
-
 GLuint DdsTexture::Id() const {
     if (id_ == 0 && !image_.levels.empty()) Upload();
     image_ = DdsImage{};  // the file's bytes are on the GPU now
     return id_ != 0 ? id_ : checker_.Empty() ? 0 : checker_.Id();
 }
-
 // Each mip level of the file, as it is (DXT blocks) or decoded to RGBA8; only the levels it has.
 void DdsTexture::Upload() const {
     constexpr GLenum kS3tc[] = {0x83F1, 0x83F2, 0x83F3};  // GL_COMPRESSED_RGBA_S3TC_DXT1/3/5_EXT (glad's core header has none)
