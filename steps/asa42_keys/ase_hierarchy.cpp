@@ -6,6 +6,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "common/error.h"
 
 namespace ase {
@@ -83,12 +85,32 @@ void AseParser::ResolveParents(AseFile& file) {
     }
 }
 
+// asa41 (section 4.1): Blender 2.53's script writes a zero *TM_ROW2 for a flat object. Its
+// vertices are all in the file (in world space, on the node's plane): give the flat axis unit
+// length, at right angles to the other two, so that the matrix can be inverted; the vertices
+// then have 0 along it, and the node keeps its place, its turn and its other two axes.
+// An axis that cannot be rebuilt so (two zero axes, or the node a point) leaves only the position.
+namespace {
+glm::mat4 Invertible(glm::mat4 tm) {
+    for (int i = 0; i < 3; ++i) {
+        glm::vec3 normal = glm::cross(glm::vec3(tm[(i + 1) % 3]), glm::vec3(tm[(i + 2) % 3]));
+        if (glm::length(glm::vec3(tm[i])) < 1e-6f && glm::length(normal) > 1e-12f && std::isfinite(glm::length(normal)))
+            tm[i] = glm::vec4(glm::normalize(normal), 0.0f);
+    }
+    if (std::abs(glm::determinant(tm)) < 1e-12f) return glm::translate(glm::mat4(1.0f), glm::vec3(tm[3]));
+    return tm;
+}
+}  // namespace
+
 // local = inverse(parent's world) * world; the vertices, which Max wrote in
 // world space, move into their node's local space: v_local = inverse(world) * v_world.
 void AseParser::ToLocalSpace(AseFile& file) {
     for (AseNode& node : file.nodes) {
-        if (std::abs(glm::determinant(node.tmWorld)) < 1e-12f)
-            throw InputError(reader_.Path(), node.line, "the *NODE_TM of \"" + node.name + "\" cannot be inverted (a zero scale?)");
+        if (std::abs(glm::determinant(node.tmWorld)) < 1e-12f) {  // asa41: was an error
+            Warn(reader_.Path(), node.line, "the *NODE_TM of \"" + node.name + "\" cannot be inverted (a zero scale?); " +
+                                                "its flat axis is taken as unit length");
+            node.tmWorld = Invertible(node.tmWorld);
+        }
         glm::mat4 parentWorld = node.parent >= 0 ? file.nodes[size_t(node.parent)].tmWorld : glm::mat4(1.0f);
         node.tmLocal = glm::inverse(parentWorld) * node.tmWorld;
     }

@@ -68,6 +68,7 @@ private:
     void ToLocalSpace(AseFile& file);
     // ase_scene.cpp (asa23)
     void ReadScene(AseScene& scene);
+    std::string SceneKey(const std::string& line);  // asa41
     // ase_track.cpp (asa24)
     AseTrack ReadTmAnimation(std::string& name);
     int ReadTick(ValueScanner& values, int previous, bool first);

@@ -105,11 +105,13 @@ bool AseParser::ReadMeshColors(AseMesh& mesh, const std::string& line, int numFa
     } else if (OpensBlock(reader_, line, "*MESH_CVERTLIST")) {
         if (numCVertex < 0) reader_.Fail("*MESH_CVERTLIST comes before *MESH_NUMCVERTEX");
         ReadColorVertexList(mesh, numCVertex);
-    } else if (KeyIs(line, "*MESH_NUMCVFACES")) {
+    } else if (KeyIs(line, "*MESH_NUMCVFACES") || KeyIs(line, "*MESH_NUMCFACES")) {
         numCVFaces = ReadCount(reader_, line, "colour face count", fileSize_);
         if (numCVFaces != std::max(numFaces, 0))
-            reader_.Fail("*MESH_NUMCVFACES " + std::to_string(numCVFaces) + " differs from *MESH_NUMFACES " +
+            reader_.Fail(std::string(KeyOf(line)) + " " + std::to_string(numCVFaces) + " differs from *MESH_NUMFACES " +
                          std::to_string(std::max(numFaces, 0)));
+        if (KeyIs(line, "*MESH_NUMCFACES"))  // asa41 (section 4.1): Blender 2.49's script's name for it
+            Warn(reader_.Path(), reader_.Line(), "*MESH_NUMCFACES is read as *MESH_NUMCVFACES, the colour face count");
     } else if (OpensBlock(reader_, line, "*MESH_CFACELIST")) {
         if (numCVFaces < 0) reader_.Fail("*MESH_CFACELIST comes before *MESH_NUMCVFACES");
         ReadColorFaceList(mesh, numCVFaces, int(mesh.cvertices.size()));

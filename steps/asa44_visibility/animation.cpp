@@ -124,7 +124,7 @@ float FloatAt(const AseFloatTrack& track, double tick) {
         return SplineAt(track.kind, track.keys, track.shape, SpanAt(track.keys, tick), [](const AseFloatKey& key) { return key.value; });
     Bracket<AseFloatKey> b = KeysAround(track.keys, SamplingStep(track.keys), tick);
     if (!b.from) return track.keys.front().value;
-    return float(b.from->value + (b.to->value - b.from->value) * b.t);
+    return float(b.from->value * (1 - b.t) + b.to->value * b.t);
 }
 
 LocalParts RestOf(const AseNode& node) {

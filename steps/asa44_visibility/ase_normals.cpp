@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/error.h"
+
 namespace ase {
 
 // "*MESH_FACE 3: A: .. *MESH_SMOOTHING 1,3 *MESH_MTLID 2": the groups, one bit each (group g is
@@ -47,10 +49,11 @@ void AseParser::ReadNormals(AseMesh& mesh, int numFaces, int numVertex) {
     mesh.faceNormals.assign(size_t(numFaces), glm::vec3(0.0f));
     mesh.cornerNormals.assign(size_t(numFaces) * 3, glm::vec3(0.0f));
     std::vector<bool> given(size_t(numFaces), false);  // each face's normals once
-    int depth = reader_.Depth(), face = -1, corner = 3, read = 0;
+    int depth = reader_.Depth(), face = -1, corner = 3, read = 0, faceLine = 0, bareLine = 0;
     std::string line;
     auto checkCorners = [&]() {  // the face before has its three corners
-        if (face >= 0 && corner != 3)
+        if (face >= 0 && corner == 0 && bareLine == 0) bareLine = faceLine;  // asa41: or none
+        if (face >= 0 && corner != 3 && corner != 0)
             reader_.Fail("*MESH_FACENORMAL " + std::to_string(face) + " has " + std::to_string(corner) +
                          " *MESH_VERTEXNORMAL lines, not 3");
     };
@@ -72,6 +75,7 @@ void AseParser::ReadNormals(AseMesh& mesh, int numFaces, int numVertex) {
             given[size_t(face)] = true;
             mesh.faceNormals[size_t(face)] = vector(values);
             corner = 0;
+            faceLine = reader_.Line();
             ++read;
         } else if (KeyIs(line, "*MESH_VERTEXNORMAL")) {
             if (face < 0 || corner >= 3) reader_.Fail("*MESH_VERTEXNORMAL is not one of a face's three");
@@ -90,6 +94,14 @@ void AseParser::ReadNormals(AseMesh& mesh, int numFaces, int numVertex) {
     if (read != numFaces)
         reader_.Fail("*MESH_NORMALS has " + std::to_string(read) + " face normals, but *MESH_NUMFACES says " +
                      std::to_string(numFaces));
+    // asa41 (section 4.1): Q3Map2 writes each *MESH_FACENORMAL with no *MESH_VERTEXNORMAL lines.
+    // Without the corners' normals the file's are of no use: shade with the smoothing groups' (asa34).
+    if (bareLine > 0) {
+        Warn(reader_.Path(), bareLine, "*MESH_FACENORMAL of \"" + mesh.nodeName +
+                                           "\" has no *MESH_VERTEXNORMAL lines; its normals come from the smoothing groups");
+        mesh.faceNormals.clear();
+        mesh.cornerNormals.clear();
+    }
 }
 
 }  // namespace ase

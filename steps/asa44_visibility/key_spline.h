@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -68,6 +69,9 @@ V TcbAt(const std::vector<Key>& keys, const std::vector<AseKeyShape<V>>& shape, 
     return (2 * s3 - 3 * s2 + 1) * v(i) + (s3 - 2 * s2 + s) * out + (-2 * s3 + 3 * s2) * v(i + 1) + (s3 - s2) * in;
 }
 
+inline bool Finite(float x) { return std::isfinite(x); }
+inline bool Finite(const glm::vec3& v) { return Finite(v.x) && Finite(v.y) && Finite(v.z); }
+
 // Linear: v_i + (v_i+1 - v_i) u. Bezier: the file's tangents are units a tick (`in` points back
 // from its key), so a third of the segment along them gives the inner control points P1 and P2.
 template <class V, class Key, class Value>
@@ -76,14 +80,15 @@ V SplineAt(KeyKind kind, const std::vector<Key>& keys, const std::vector<AseKeyS
     const V a = value(keys[i]);
     if (span.u <= 0 || i + 1 >= keys.size()) return a;  // at a key: exactly the key
     const V b = value(keys[i + 1]);
-    if (kind == KeyKind::kTcb && shape.size() == keys.size()) return TcbAt(keys, shape, i, span.u, value);  // asa43
+    if (kind == KeyKind::kTcb && shape.size() == keys.size())  // asa43
+        if (const V curve = TcbAt(keys, shape, i, span.u, value); Finite(curve)) return curve;
     const float u = float(span.u), w = 1 - u;
     if (kind == KeyKind::kBezier && shape.size() == keys.size()) {
         const float third = float((double(keys[i + 1].tick) - keys[i].tick) / 3);
         const V p1 = a + shape[i].out * third, p2 = b + shape[i + 1].in * third;
-        return w * w * w * a + 3 * u * w * w * p1 + 3 * u * u * w * p2 + u * u * u * b;
+        if (const V curve = w * w * w * a + 3 * u * w * w * p1 + 3 * u * u * w * p2 + u * u * u * b; Finite(curve)) return curve;
     }
-    return a + (b - a) * u;
+    return a * w + b * u;  // linear (also a curve whose control points are beyond the float range)
 }
 
 }  // namespace ase

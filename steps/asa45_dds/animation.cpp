@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "key_spline.h"
+
 namespace ase {
 namespace {
 
@@ -59,7 +61,71 @@ glm::mat4 ScaleMatrix(const glm::vec3& scale, const glm::quat& axes) {
     return turn * glm::scale(glm::mat4(1.0f), scale) * glm::transpose(turn);
 }
 
+// asa42 (section 4.2): a key-framed channel at `tick` (the reader gives one at least a key).
+// Rotations and scale axes: slerp between the keys (Max writes no rotation tangents).
+glm::vec3 KeyedPosition(const AseTrack& track, double tick) {
+    return SplineAt(track.positionKind, track.position, track.positionShape, SpanAt(track.position, tick),
+                    [](const AsePosKey& key) { return key.position; });
+}
+// asa43 (section 4.3): log and exp of unit quaternions: the axis times the half angle, and back.
+glm::vec3 LogOf(const glm::quat& q) {
+    glm::vec3 v(q.x, q.y, q.z);
+    float sine = glm::length(v);
+    return sine < 1e-12f ? glm::vec3(0) : v / sine * std::atan2(sine, q.w);
+}
+glm::quat ExpOf(const glm::vec3& v) {
+    float half = glm::length(v);
+    if (half < 1e-12f) return glm::quat(1, 0, 0, 0);
+    glm::vec3 axis = v / half * std::sin(half);
+    return glm::quat(std::cos(half), axis.x, axis.y, axis.z);
+}
+
+// asa43: TCB rotations, Shoemake's squad with Kochanek-Bartels's weights on the keys' log chords.
+// Key j's inner point on its outgoing (a) or incoming (b) side; each key is on its neighbour's side.
+glm::quat InnerPoint(const std::vector<AseRotKey>& keys, const std::vector<AseTcb>& tcb, std::size_t j, bool outgoing) {
+    const std::size_t n = keys.size() - 1;
+    auto chord = [&](std::size_t k) { return LogOf(glm::inverse(keys[k].rotation) * keys[k + 1].rotation); };
+    if (j == 0) return keys[0].rotation * ExpOf(-tcb[0].tension * chord(0) / 2.0f);
+    if (j == n) return keys[n].rotation * ExpOf(tcb[n].tension * chord(n - 1) / 2.0f);
+    glm::vec3 in, out, gp = chord(j - 1), gn = chord(j);
+    KbTangents(tcb[j], gp, gn, double(keys[j].tick) - keys[j - 1].tick, double(keys[j + 1].tick) - keys[j].tick, in, out);
+    return keys[j].rotation * ExpOf(outgoing ? (out - gn) / 2.0f : (gp - in) / 2.0f);
+}
+
+glm::quat KeyedRotation(const AseTrack& track, double tick) {
+    KeySpan span = SpanAt(track.rotation, tick);
+    const std::vector<AseRotKey>& keys = track.rotation;
+    if (span.u <= 0) return keys[span.i].rotation;
+    if (track.rotationKind == KeyKind::kTcb && track.rotationTcb.size() == keys.size()) {
+        const std::size_t i = span.i;
+        const std::vector<AseTcb>& tcb = track.rotationTcb;
+        float s = float(Ease(span.u, tcb[i].easeOut, tcb[i + 1].easeIn));
+        glm::quat outer = glm::mix(keys[i].rotation, keys[i + 1].rotation, s);  // glm::mix: slerp with no flip
+        glm::quat inner = glm::mix(InnerPoint(keys, tcb, i, true), InnerPoint(keys, tcb, i + 1, false), s);
+        return glm::normalize(glm::mix(outer, inner, 2 * s * (1 - s)));
+    }
+    return Slerp(keys[span.i].rotation, keys[span.i + 1].rotation, span.u);
+}
+AseScaleKey KeyedScale(const AseTrack& track, double tick) {
+    KeySpan span = SpanAt(track.scale, tick);
+    const std::vector<AseScaleKey>& keys = track.scale;
+    glm::vec3 factors = SplineAt(track.scaleKind, keys, track.scaleShape, span, [](const AseScaleKey& key) { return key.scale; });
+    if (span.u <= 0) return {0, factors, keys[span.i].axes};
+    return {0, factors, Slerp(keys[span.i].axes, keys[span.i + 1].axes, span.u)};
+}
+
 }  // namespace
+
+// asa42: a float track at `tick`: its samples as asa26 plays them, or its keys. No keys: 1 (Max's
+// default visibility).
+float FloatAt(const AseFloatTrack& track, double tick) {
+    if (track.keys.empty()) return 1.0f;
+    if (track.kind != KeyKind::kSampled)
+        return SplineAt(track.kind, track.keys, track.shape, SpanAt(track.keys, tick), [](const AseFloatKey& key) { return key.value; });
+    Bracket<AseFloatKey> b = KeysAround(track.keys, SamplingStep(track.keys), tick);
+    if (!b.from) return track.keys.front().value;
+    return float(b.from->value * (1 - b.t) + b.to->value * b.t);
+}
 
 LocalParts RestOf(const AseNode& node) {
     const glm::mat4& local = node.tmLocal;
@@ -83,15 +149,21 @@ glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick) {
     if (node.track.Empty()) return node.tmLocal;  // not animated: exactly as the file says
     const AseTrack& track = node.track;
 
+    // asa42 (section 4.2): each channel by its own kind, so one node may mix samples and keys.
     glm::vec3 position = rest.position;
-    if (auto b = KeysAround(track.position, rest.positionStep, tick); b.from)
+    if (track.positionKind != KeyKind::kSampled) position = KeyedPosition(track, tick);
+    else if (auto b = KeysAround(track.position, rest.positionStep, tick); b.from)
         position = glm::mix(b.from->position, b.to->position, float(b.t));
 
     glm::quat rotation = rest.rotation;
-    if (auto b = KeysAround(track.rotation, rest.rotationStep, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
+    if (track.rotationKind != KeyKind::kSampled) rotation = KeyedRotation(track, tick);
+    else if (auto b = KeysAround(track.rotation, rest.rotationStep, tick); b.from) rotation = Slerp(b.from->rotation, b.to->rotation, b.t);
 
     glm::mat4 scale = ScaleMatrix(rest.scale, glm::quat(1, 0, 0, 0));
-    if (auto b = KeysAround(track.scale, rest.scaleStep, tick); b.from) {
+    if (track.scaleKind != KeyKind::kSampled) {
+        AseScaleKey keyed = KeyedScale(track, tick);
+        scale = ScaleMatrix((rest.scale.x < 0 ? -1.0f : 1.0f) * keyed.scale, keyed.axes);
+    } else if (auto b = KeysAround(track.scale, rest.scaleStep, tick); b.from) {
         float mirror = rest.scale.x < 0 ? -1.0f : 1.0f;
         glm::vec3 factors = glm::mix(b.from->scale, b.to->scale, float(b.t));
         scale = ScaleMatrix(mirror * factors, Slerp(b.from->axes, b.to->axes, b.t));

@@ -35,6 +35,9 @@ LocalParts RestOf(const AseNode& node);  // its static local matrix taken apart
 // The node's local matrix at `tick`.
 glm::mat4 LocalAt(const AseNode& node, const LocalParts& rest, double tick);
 
+// asa42 (section 4.2): a float track's value at `tick` (*NODE_VISIBILITY_TRACK's).
+float FloatAt(const AseFloatTrack& track, double tick);
+
 // Every node's world matrix at a tick. Nodes come parents first (asa22, section 2.1), so
 // one pass in file order is enough: no search by name, linear in the node count.
 class Animator {

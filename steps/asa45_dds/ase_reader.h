@@ -61,6 +61,9 @@ public:
 
     // The next line, trimmed; false at the end of the file. Keeps count of the
     // blocks: a "}" with no open block, or the end of the file inside a block, is an error.
+    // asa41: a block that only stands at the top (*GEOMOBJECT, *SCENE, ...) opened inside
+    // another block closes the blocks left open, with a warning: it is read as a "}" for each
+    // of them, then the line itself.
     bool ReadLine(std::string& line);
 
     int Line() const { return line_; }            // number of the line last read, from 1
@@ -76,6 +79,13 @@ private:
     TextFile file_;
     int line_ = 0;
     std::vector<int> openBlocks_;  // line numbers of the '{' not yet closed
+    // asa41 (section 4.1): the blocks an exporter left open, closed before the line held back.
+    void CloseLeftOpen(const std::string& line);
+    std::vector<bool> groupBlocks_;  // for each open block: is it a *GROUP (objects stand in it)?
+    int closing_ = 0;                // "}" still to give before held_
+    bool holding_ = false;
+    int warnedTo_ = 0;               // the warnings of the first pass are not given again
+    std::string held_;
 };
 
 }  // namespace ase

@@ -1,17 +1,65 @@
 // ase_scene.cpp - asa23 (section 2.2): the *SCENE block: the scene's timeline.
 #include "ase_parser.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <string_view>
+#include <vector>
 
+#include "common/error.h"
 #include "inspect.h"
 
 namespace ase {
+
+// asa41 (section 4.1): the letters to change, add or drop to make one key the other (case aside).
+namespace {
+size_t EditDistance(std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t above = row[j];
+            bool same = std::toupper((unsigned char)a[i - 1]) == std::toupper((unsigned char)b[j - 1]);
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+}  // namespace
+
+// A *SCENE_ key that is no key of the block but one or two letters from exactly one, as that
+// key, with a warning ("*SCENE_TICKSPERFxRAME" has been seen in a real export).
+std::string AseParser::SceneKey(const std::string& line) {
+    static const char* const kKnown[] = {"*SCENE_FIRSTFRAME", "*SCENE_LASTFRAME", "*SCENE_FRAMESPEED",
+                                         "*SCENE_TICKSPERFRAME", "*SCENE_FILENAME", "*SCENE_BACKGROUND_STATIC",
+                                         "*SCENE_AMBIENT_STATIC", "*SCENE_BACKGROUND_ANIM", "*SCENE_AMBIENT_ANIM",
+                                         "*SCENE_ENVMAP"};
+    std::string_view key = KeyOf(line);
+    if (key.size() < 7 || !KeyIs(key.substr(0, 7), "*SCENE_")) return line;
+    const char* nearest = nullptr;
+    size_t best = 3, ties = 0;
+    for (const char* known : kKnown) {
+        if (key.size() > std::string_view(known).size() + 2) continue;  // more than two letters longer (a line of megabytes)
+        size_t distance = EditDistance(key, known);
+        if (distance == 0) return line;
+        if (distance < best) best = distance, nearest = known, ties = 0;
+        else if (distance == best) ++ties;
+    }
+    if (nearest == nullptr || ties > 0) return line;
+    Warn(reader_.Path(), reader_.Line(), std::string(key) + " is no *SCENE key; read as " + nearest);
+    return nearest + line.substr(key.size());
+}
 
 // asa23 (section 2.2): *SCENE { *SCENE_FIRSTFRAME  *SCENE_LASTFRAME  *SCENE_FRAMESPEED  *SCENE_TICKSPERFRAME }
 void AseParser::ReadScene(AseScene& scene) {
     int depth = reader_.Depth();
     std::string line;
     while (NextInBlock(reader_, depth, line)) {
+        line = SceneKey(line);  // asa41
         if (KeyIs(line, "*SCENE_FIRSTFRAME")) {
             scene.firstFrame = ValueScanner(reader_, line).Int("first frame");
         } else if (KeyIs(line, "*SCENE_LASTFRAME")) {

@@ -112,6 +112,10 @@ std::vector<unsigned char> Layout(const Sections& sections) {
 
 std::uint64_t WriteBinaryFile(const AseFile& file, const std::string& path) {
     if (!LittleEndianMachine()) throw InputError(path, 0, "this writer runs on little-endian machines only");
+    for (const AseNode& node : file.nodes)  // asa42 (section 4.2): the layout holds samples, not keys
+        if (node.track.KeyFramed())
+            throw InputError(file.textSource, node.line, "\"" + node.name + "\" has key-framed tracks, which the binary file " +
+                                                            "cannot hold (only samples); nothing written");
     Sections sections;
     sections.path = path;
     const AseScene& s = file.scene;

@@ -38,10 +38,12 @@ public:
     // A world matrix a node of the original: its animated world at the instance's time, in
     // the original's own space (drawing puts it in place: Placement() * Pose()[node]).
     const std::vector<glm::mat4>& Pose() const { return pose_; }
+    const std::vector<float>& Visibility() const { return visibility_; }  // asa44: a node's, at its time
     // The pose update: the instance's time from the driver's, then its pose.
     void FrameMove(double seconds);
-    // Draws the original's meshes with this pose: one draw a mesh (the simple way).
-    void Render(Renderer& renderer) const;
+    // Draws the original's meshes with this pose: one draw a mesh (the simple way); asa44: the
+    // see-through ones kept in `order`.
+    void Render(DrawOrder& order) const;
     // The memory this instance holds of its own (the object and its pose).
     std::size_t Bytes() const { return sizeof(*this) + pose_.capacity() * sizeof(glm::mat4); }
 
@@ -52,6 +54,7 @@ private:
     glm::mat4 placement_;
     InstanceClock clock_;
     std::vector<glm::mat4> pose_;
+    std::vector<float> visibility_;
 };
 
 // The creation function for instances: an instance of `original`, posed at its clock's time 0.

@@ -33,7 +33,8 @@ glm::mat3 UvTransform(const AseUvTransform& uv) {
     return flip * max * flip;
 }
 
-// As asa13 did for the one texture of a material, now for each sub-material too.
+// As asa13 did for the one texture of a material, now for each sub-material too (asa44: and
+// its self-illumination and opacity maps, three textures a sub-material).
 void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
     Clear();
     textures_.resize(file.materials.size());
@@ -41,31 +42,33 @@ void MaterialDraw::LoadTextures(const AseFile& file, const std::string& path) {
     for (std::size_t i = 0; i < file.materials.size(); ++i) {
         const AseMaterial& top = file.materials[i];
         std::size_t count = top.submaterials.empty() ? 1 : top.submaterials.size();
-        textures_[i].resize(count);
-        dds_[i].resize(count);
-        for (std::size_t k = 0; k < count; ++k) {
-            const AseMaterial& material = MaterialOfRange(top, int(k));
+        textures_[i].resize(3 * count);
+        dds_[i].resize(3 * count);
+        for (std::size_t k = 0; k < 3 * count; ++k) {
+            const AseMaterial& material = MaterialOfRange(top, int(k / 3));
             Texture& texture = textures_[i][k];
-            if (material.bitmap.empty()) continue;
+            const std::string& bitmap = k % 3 == 0 ? material.bitmap : k % 3 == 1 ? material.selfIllumBitmap : material.opacityBitmap;
+            if (bitmap.empty()) continue;
+            int line = k % 3 == 0 ? material.bitmapLine : k % 3 == 1 ? material.selfIllumLine : material.opacityLine;
             std::string used;  // asa45: the name in another form (another extension, a DOS short name)
-            BitmapSearch search = FindBitmapAnyForm(path, material.bitmap, used);
+            BitmapSearch search = FindBitmapAnyForm(path, bitmap, used);
             // asa38 (section 3.8): a binary file's bitmaps are beside the text file it was written from.
-            if (search.found.empty() && !file.textSource.empty()) search = FindBitmapAnyForm(file.textSource, material.bitmap, used);
-            if (!used.empty()) Warn(path, material.bitmapLine, "bitmap \"" + material.bitmap + "\" is not there; using " + search.found + " (" + used + ")");
+            if (search.found.empty() && !file.textSource.empty()) search = FindBitmapAnyForm(file.textSource, bitmap, used);
+            if (!used.empty()) Warn(path, line, "bitmap \"" + bitmap + "\" is not there; using " + search.found + " (" + used + ")");
             std::string why;
             std::string extension = std::filesystem::path(search.found).extension().string();
             bool dds = extension == ".dds" || extension == ".DDS";  // asa45: a DDS file
             if (dds) dds_[i][k] = std::make_unique<DdsTexture>();
             if (search.found.empty()) {
                 why = "not found (looked for " + search.searched + ")";
-            } else if (dds ? dds_[i][k]->Load(search.found, path, material.bitmapLine, why) : texture.Load(search.found, why)) {
-                std::printf("bitmap \"%s\" is %s\n", material.bitmap.c_str(), search.found.c_str());
+            } else if (dds ? dds_[i][k]->Load(search.found, path, line, why) : texture.Load(search.found, why)) {
+                std::printf("bitmap \"%s\" is %s\n", bitmap.c_str(), search.found.c_str());
                 continue;
             } else {
                 why = "(found as " + search.found + ") cannot be used: " + why;
                 dds_[i][k].reset();
             }
-            Warn(path, material.bitmapLine, "bitmap \"" + material.bitmap + "\" " + why + "; showing a checker instead");
+            Warn(path, line, "bitmap \"" + bitmap + "\" " + why + "; showing a checker instead");
             texture.MakeChecker();
         }
     }
@@ -101,12 +104,21 @@ void MaterialDraw::GroupFaces(const AseFile& file, const AseMesh& mesh, std::vec
         surface.indexCount = grouped.size() - surface.firstIndex;
         surface.diffuse = glm::vec3(material.diffuse[0], material.diffuse[1], material.diffuse[2]);
         std::size_t ref = std::size_t(mesh.materialRef);
-        const Texture* texture = ref < textures_.size() && k < textures_[ref].size() ? &textures_[ref][k] : nullptr;
-        if (!mesh.tfaces.empty() && texture != nullptr && !texture->Empty()) surface.texture = texture;
-        if (!mesh.tfaces.empty() && ref < dds_.size() && k < dds_[ref].size()) surface.ddsTexture = dds_[ref][k].get();
+        const Texture* maps = ref < textures_.size() && 3 * k + 2 < textures_[ref].size() ? &textures_[ref][3 * k] : nullptr;
+        auto mapped = [&](int which) { return !mesh.tfaces.empty() && maps && !maps[which].Empty() ? &maps[which] : nullptr; };
+        surface.texture = mapped(0);
+        // asa44: the maps need texture coordinates too; an opacity map replaces the transparency.
+        surface.selfIllumMap = mapped(1);
+        surface.opacityMap = mapped(2);
+        surface.selfIllum = material.selfIllum;
+        surface.twoSided = material.twoSided;
+        surface.blend = Surface::Blend(material.blend);
+        surface.center = RangeCenter(mesh, facesOf[k]);
+        for (int which = 0; which < 3 && !mesh.tfaces.empty() && ref < dds_.size() && 3 * k + 2 < dds_[ref].size(); ++which)
+            surface.dds[which] = dds_[ref][3 * k + std::size_t(which)].get();  // asa45: a map from a DDS file
         surface.uvTransform = UvTransform(material.uv);
         surface.hasVertexColors = !mesh.cfaces.empty();
-        surface.opacity = 1.0f - material.transparency;
+        surface.opacity = surface.SeeThroughMap() ? 1.0f : 1.0f - material.transparency;
         surface.ambient = glm::vec3(material.ambient[0], material.ambient[1], material.ambient[2]);
         surface.specular = material.shineStrength * glm::vec3(material.specular[0], material.specular[1], material.specular[2]);
         // Max's glossiness (shine, 0 to 1) as a Blinn exponent: 2 at 0.1, 32 at 0.5, 1024 at 1.
@@ -116,8 +128,9 @@ void MaterialDraw::GroupFaces(const AseFile& file, const AseMesh& mesh, std::vec
     indices = std::move(grouped);
 }
 
-void MaterialDraw::Draw(Renderer& renderer, std::size_t index, const GpuMesh& mesh, const glm::mat4& world) const {
-    for (const Surface& surface : ranges_[index]) renderer.DrawLit(mesh, world, surface);  // asa33: lit
+void MaterialDraw::Draw(DrawOrder& order, std::size_t index, const GpuMesh& mesh, const glm::mat4& world,
+                        float visibility) const {
+    for (const Surface& surface : ranges_[index]) order.Add(mesh, world, surface, visibility);  // asa33: lit
 }
 
 void MaterialDraw::Clear() {

@@ -47,8 +47,13 @@ Renderer::Program Renderer::Build(const char* vertexSource, const char* fragment
     p.lightPosition = glGetUniformLocation(p.id, "uLightPosition");
     p.lightDirection = glGetUniformLocation(p.id, "uLightDirection");
     p.lightCone = glGetUniformLocation(p.id, "uLightCone");
+    p.selfIllum = glGetUniformLocation(p.id, "uSelfIllum");  // asa44
+    p.selfIllumMapped = glGetUniformLocation(p.id, "uSelfIllumMapped");
+    p.opacityMapped = glGetUniformLocation(p.id, "uOpacityMapped");
     glUseProgram(p.id);
     glUniform1i(glGetUniformLocation(p.id, "uTexture"), 0);  // the sampler reads texture unit 0
+    glUniform1i(glGetUniformLocation(p.id, "uSelfIllumMap"), 1);  // asa44: units 1 and 2
+    glUniform1i(glGetUniformLocation(p.id, "uOpacityMap"), 2);
     glUseProgram(0);
     return p;
 }
@@ -103,6 +108,16 @@ void Renderer::Use(const Program& program) {
     glUniform2fv(program.lightCone, count, glm::value_ptr(cones[0]));
 }
 
+// asa44: a map of unit `unit` bound, or none; the shader is told which.
+static void BindMap(GLint mapped, int unit, const Texture* map, const DdsTexture* dds) {
+    GLuint id = dds != nullptr ? dds->Id() : map != nullptr && !map->Empty() ? map->Id() : 0;  // asa45: or a DDS file's
+    glUniform1i(mapped, id != 0 ? 1 : 0);
+    if (id == 0) return;
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_2D, id);
+    glActiveTexture(GL_TEXTURE0);
+}
+
 // asa31: a surface's colour (asa32: map placement, vertex colours and opacity), and its texture
 // bound; true when it is textured.
 bool Renderer::ApplySurface(const Program& program, const Surface& surface) {
@@ -112,17 +127,28 @@ bool Renderer::ApplySurface(const Program& program, const Surface& surface) {
     glUniform1f(program.opacity, surface.opacity);
     // asa32: a transparent material is blended over what is behind it (BeginScene sets how) and
     // writes no depth. EndScene turns both back.
-    bool blended = surface.opacity < 1.0f;
+    bool blended = surface.SeeThrough();  // asa44: an opacity map too
     if (blended) glEnable(GL_BLEND);
     else glDisable(GL_BLEND);
     glDepthMask(blended ? GL_FALSE : GL_TRUE);
+    // asa44: Additive adds the colour (times its opacity) to what is behind, Subtractive takes it away.
+    if (blended) {
+        bool adds = surface.blend != Surface::kFilter;
+        glBlendFuncSeparate(GL_SRC_ALPHA, adds ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        glBlendEquation(surface.blend == Surface::kSubtractive ? GL_FUNC_REVERSE_SUBTRACT : GL_FUNC_ADD);
+    }
+    if (surface.twoSided) glDisable(GL_CULL_FACE);  // asa44: *MATERIAL_TWOSIDED
+    else glEnable(GL_CULL_FACE);
+    glUniform1f(program.selfIllum, surface.selfIllum);
+    BindMap(program.selfIllumMapped, 1, surface.selfIllumMap, surface.dds[1]);
+    BindMap(program.opacityMapped, 2, surface.opacityMap, surface.dds[2]);
     if (IsLit(program)) {  // asa35: the material's Blinn-Phong colours
         glUniform3fv(program.ambient, 1, glm::value_ptr(surface.ambient));
         glUniform3fv(program.specular, 1, glm::value_ptr(surface.specular));
         glUniform1f(program.shininess, surface.shininess);
     }
     const Texture* texture = surface.texture;
-    GLuint id = surface.ddsTexture != nullptr ? surface.ddsTexture->Id() : texture != nullptr && !texture->Empty() ? texture->Id() : 0;
+    GLuint id = surface.dds[0] != nullptr ? surface.dds[0]->Id() : texture != nullptr && !texture->Empty() ? texture->Id() : 0;
     bool textured = id != 0;
     glUniform1i(program.textured, textured ? 1 : 0);
     if (textured) {
@@ -200,6 +226,8 @@ glm::mat3 NormalMatrix(const glm::mat4& world) { return glm::transpose(glm::inve
 void Renderer::EndScene() {
     wireframe_ = false;
     glDisable(GL_BLEND);  // asa32
+    glBlendEquation(GL_FUNC_ADD);  // asa44
+    glEnable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
     glUseProgram(0);
     current_ = nullptr;

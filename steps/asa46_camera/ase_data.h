@@ -97,11 +97,43 @@ struct AseScaleKey {
     glm::vec3 scale;     // *CONTROL_SCALE_SAMPLE: the factors (x, z, y) ...
     glm::quat axes;      // ... along these axes (the sample's axis and angle)
 };
+// asa42 (section 4.2): how a channel goes from key to key. Sampled: asa24's samples, asa26's
+// interpolation. Key-framed (Max's controllers, "Force Sample" off): linear, Bezier (tangents), TCB.
+enum class KeyKind { kSampled, kLinear, kBezier, kTcb };
+// asa43 (section 4.3): a TCB key's tension, continuity and bias (-1 to 1; Max's "25" is 0), and
+// its ease in and ease out (0 to 1): Kochanek and Bartels's parameters (ITCBKey in Max's SDK).
+struct AseTcb {
+    float tension = 0, continuity = 0, bias = 0, easeIn = 0, easeOut = 0;
+};
+// asa42: a key-framed key's shape. Bezier: the tangents in units a tick (`in` points back
+// from the key), read x, z, y like the values. asa43: TCB's parameters.
+template <class V>
+struct AseKeyShape {
+    V in{}, out{};
+    AseTcb tcb;
+};
 struct AseTrack {
-    std::vector<AsePosKey> position;   // *CONTROL_POS_TRACK
-    std::vector<AseRotKey> rotation;   // *CONTROL_ROT_TRACK
-    std::vector<AseScaleKey> scale;    // *CONTROL_SCALE_TRACK
+    std::vector<AsePosKey> position;   // *CONTROL_POS_TRACK, or the keys of a position controller
+    std::vector<AseRotKey> rotation;   // *CONTROL_ROT_TRACK, or the keys (accumulated the same way)
+    std::vector<AseScaleKey> scale;    // *CONTROL_SCALE_TRACK, or the keys
     bool Empty() const { return position.empty() && rotation.empty() && scale.empty(); }
+    // asa42: each channel's kind, and a key-framed channel's shapes (one a key).
+    KeyKind positionKind = KeyKind::kSampled, rotationKind = KeyKind::kSampled, scaleKind = KeyKind::kSampled;
+    std::vector<AseKeyShape<glm::vec3>> positionShape, scaleShape;
+    std::vector<AseTcb> rotationTcb;  // asa43: a key-framed rotation's (Max writes no rotation tangents)
+    bool KeyFramed() const {
+        return positionKind != KeyKind::kSampled || rotationKind != KeyKind::kSampled || scaleKind != KeyKind::kSampled;
+    }
+};
+// asa42: a float track (*NODE_VISIBILITY_TRACK's): samples (*CONTROL_FLOAT_SAMPLE) or a float controller.
+struct AseFloatKey {
+    int tick;
+    float value;
+};
+struct AseFloatTrack {
+    KeyKind kind = KeyKind::kSampled;
+    std::vector<AseFloatKey> keys;
+    std::vector<AseKeyShape<float>> shape;  // one a key of a key-framed track
 };
 
 // asa22 (section 2.1): a node of the scene's hierarchy. Every object is one: a *GEOMOBJECT,
@@ -118,6 +150,7 @@ struct AseNode {
     // asa22 (section 2.1): the matrix relative to the parent: inverse(parent's world) * world.
     glm::mat4 tmLocal{1.0f};
     AseTrack track;  // asa24 (section 2.3): its *TM_ANIMATION (a camera's second one is its target's)
+    AseFloatTrack visibility;  // asa44: its *NODE_VISIBILITY_TRACK (no keys: always 1)
 };
 
 // asa32 (section 3.2): how a map lies on the surface: *UVW_U_OFFSET, *UVW_V_OFFSET,
@@ -143,6 +176,12 @@ struct AseMaterial {
     int numSubMtls = 0;                     // *NUMSUBMTLS (0: a Standard material)
     int numSubMtlsLine = 0;                 // where it was written, for messages
     std::vector<int> submaterialLines;      // where each *SUBMATERIAL block starts (0: not given)
+    // asa44: how Max shows it through: both sides, lit by itself, its opacity map and how it is blended.
+    bool twoSided = false;                  // *MATERIAL_TWOSIDED: no back-face culling
+    float selfIllum = 0.0f;                 // *MATERIAL_SELFILLUM: 0 lit by the lights, 1 by itself
+    std::string selfIllumBitmap, opacityBitmap;  // *MAP_SELFILLUM's and *MAP_OPACITY's *BITMAP ("" for none)
+    int selfIllumLine = 0, opacityLine = 0;
+    enum Blend { kFilter, kSubtractive, kAdditive } blend = kFilter;  // *MATERIAL_XP_TYPE
 };
 
 // asa23 (section 2.2): the scene's timing, from the *SCENE block. Time in an ASE file is

@@ -34,6 +34,7 @@ void AseParser::ReadMaterial(AseMaterial& material, int nesting) {
         } else if (OpensBlock(reader_, line, "*MAP_DIFFUSE")) {
             ReadDiffuseMap(material);
         } else if (ReadMaterialValue(material, line, nesting)) {  // asa31: ase_submaterial.cpp
+        } else if (ReadMaterialLook(material, line)) {  // asa44: ase_visibility.cpp
         } else {
             SkipBlockIfOpened(reader_, line);
         }

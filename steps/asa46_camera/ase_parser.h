@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -71,6 +72,7 @@ private:
     void ToLocalSpace(AseFile& file);
     // ase_scene.cpp (asa23)
     void ReadScene(AseScene& scene);
+    std::string SceneKey(const std::string& line);  // asa41
     // ase_track.cpp (asa24)
     AseTrack ReadTmAnimation(std::string& name);
     int ReadTick(ValueScanner& values, int previous, bool first);
@@ -79,6 +81,15 @@ private:
     void ReadPositionTrack(std::vector<AsePosKey>& keys);
     void ReadRotationTrack(std::vector<AseRotKey>& keys);
     void ReadScaleTrack(std::vector<AseScaleKey>& keys);
+    // ase_keys.cpp (asa42)
+    void ReadKeyLines(const char* key, const std::function<void(int, ValueScanner&)>& read);
+    AseKeyShape<glm::vec3> ReadShape(ValueScanner& values, KeyKind kind);
+    AseTcb ReadTcb(ValueScanner& values);  // asa43
+    bool ReadKeyedChannel(AseTrack& track, const std::string& line);
+    void ReadFloatKey(AseFloatTrack& track, int tick, ValueScanner& values);
+    void ReadFloatTrack(AseFloatTrack& track);  // from the line after its block's '{'
+    // ase_visibility.cpp (asa44)
+    bool ReadMaterialLook(AseMaterial& material, const std::string& line);
 
     LineReader reader_;
     std::uintmax_t fileSize_ = 0;

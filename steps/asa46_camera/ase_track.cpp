@@ -19,10 +19,10 @@ AseTrack AseParser::ReadTmAnimation(std::string& name) {
         else if (OpensBlock(reader_, line, "*CONTROL_POS_TRACK")) ReadPositionTrack(track.position);
         else if (OpensBlock(reader_, line, "*CONTROL_ROT_TRACK")) ReadRotationTrack(track.rotation);
         else if (OpensBlock(reader_, line, "*CONTROL_SCALE_TRACK")) ReadScaleTrack(track.scale);
+        else if (ReadKeyedChannel(track, line)) continue;  // asa42 (section 4.2): linear and Bezier keys; asa43: TCB
         else if (!line.empty() && line.back() == '{' && KeyOf(line).substr(0, 9) == "*CONTROL_") {
-            // Key-framed controllers (TCB, Bezier, linear) are not this lesson's:
-            // the exporter writes sampled tracks unless told otherwise.
-            Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (only sampled tracks are); \"" +
+            // asa43: any other controller (Max's noise, expression, list, ...) is not read.
+            Warn(reader_.Path(), reader_.Line(), std::string(KeyOf(line)) + " is not read (sampled, linear, Bezier and TCB tracks are); \"" +
                                                      name + "\" keeps the static value for it");
             SkipBlockIfOpened(reader_, line);
         } else {
@@ -114,9 +114,15 @@ void AseParser::ReadScaleTrack(std::vector<AseScaleKey>& keys) {
 namespace {
 
 template <class Keys>
-void PrintTrack(const char* what, const Keys& keys) {
+void PrintTrack(const char* what, const Keys& keys, KeyKind kind) {
     if (keys.empty()) {
         std::printf("    %-8s none\n", what);
+        return;
+    }
+    if (kind != KeyKind::kSampled) {  // asa42: a key-framed channel's kind and key count
+        const char* name = kind == KeyKind::kLinear ? "linear" : kind == KeyKind::kBezier ? "Bezier" : "TCB";
+        std::printf("    %-8s %5zu %s key%s, ticks %d to %d\n", what, keys.size(), name, keys.size() == 1 ? "" : "s",
+                    keys.front().tick, keys.back().tick);
         return;
     }
     std::printf("    %-8s %5zu sample%s, ticks %d to %d\n", what, keys.size(), keys.size() == 1 ? " " : "s",
@@ -129,9 +135,9 @@ void PrintTracks(const AseFile& file) {
     for (const AseNode& node : file.nodes) {
         if (node.track.Empty()) continue;
         std::printf("%s\n", node.name.c_str());
-        PrintTrack("position", node.track.position);
-        PrintTrack("rotation", node.track.rotation);
-        PrintTrack("scale", node.track.scale);
+        PrintTrack("position", node.track.position, node.track.positionKind);
+        PrintTrack("rotation", node.track.rotation, node.track.rotationKind);
+        PrintTrack("scale", node.track.scale, node.track.scaleKind);
         if (!node.track.rotation.empty()) {
             glm::quat last = node.track.rotation.back().rotation;
             glm::vec3 axis = glm::normalize(glm::axis(last));  // glm::axis loses length for tiny angles

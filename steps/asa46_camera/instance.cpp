@@ -32,12 +32,15 @@ void AseInstance::FrameMove(double seconds) {
     const AseFile& file = original_->File();
     double tick = file.scene.TickAt(clock_.SceneSeconds(seconds, file.scene.Times().Length()));
     original_->Poser().EvaluateInto(file, tick, pose_.data());  // the shared tracks, this instance's pose
+    NodeVisibilities(file, tick, visibility_);  // asa44
 }
 
-void AseInstance::Render(Renderer& renderer) const {
+void AseInstance::Render(DrawOrder& order) const {
     const AseFile& file = original_->File();
-    for (size_t i = 0; i < original_->Meshes().size(); ++i)
-        original_->Materials().Draw(renderer, i, original_->Meshes()[i], placement_ * pose_[size_t(file.geometries[i].node)]);
+    for (size_t i = 0; i < original_->Meshes().size(); ++i) {
+        const size_t node = size_t(file.geometries[i].node);
+        original_->Materials().Draw(order, i, original_->Meshes()[i], placement_ * pose_[node], visibility_[node]);
+    }
 }
 
 void Crowd::Create(const std::string& path) {
@@ -84,8 +87,10 @@ void Crowd::Render(Renderer& renderer) {
         for (glm::mat4& w : worlds) w = instances_.front().Placement() * w;
         renderer.SetLights(SceneLights(original_->File(), worlds), glm::vec3(kAmbientLight));
     }
+    DrawOrder order(renderer);  // asa44: the see-through parts last, from back to front
     if (!options_.instanced) {
-        for (const AseInstance& instance : instances_) instance.Render(renderer);
+        for (const AseInstance& instance : instances_) instance.Render(order);
+        order.DrawSeeThrough();
         return;
     }
     // Instanced: every instance's matrix for mesh 0, then mesh 1, ... in one buffer, sent once a frame.
@@ -98,9 +103,19 @@ void Crowd::Render(Renderer& renderer) {
     }
     if (!worldsBuffer_) worldsBuffer_ = std::make_unique<InstanceBuffer>();
     worldsBuffer_->Upload(worlds_);
-    for (size_t m = 0; m < meshes; ++m)
-        for (const Surface& range : original_->Materials().Ranges(m))  // asa31: a draw per sub-material; asa33: lit
-            renderer.DrawLitInstanced(original_->Meshes()[m], *worldsBuffer_, m * n * sizeof(glm::mat4), n, range);
+    for (size_t m = 0; m < meshes; ++m) {
+        const size_t node = size_t(file.geometries[m].node);
+        bool shown = std::all_of(instances_.begin(), instances_.end(), [&](auto& i) { return i.Visibility()[node] >= 1.0f; });
+        for (const Surface& range : original_->Materials().Ranges(m)) {  // asa31: a draw per sub-material; asa33: lit
+            if (shown && !range.SeeThrough()) {
+                renderer.DrawLitInstanced(original_->Meshes()[m], *worldsBuffer_, m * n * sizeof(glm::mat4), n, range);
+                continue;
+            }
+            // asa44: a see-through or faded range, instance by instance, sorted with the others.
+            for (size_t k = 0; k < n; ++k) order.Add(original_->Meshes()[m], worlds_[m * n + k], range, instances_[k].Visibility()[node]);
+        }
+    }
+    order.DrawSeeThrough();
 }
 
 std::size_t Crowd::MeshGpuBytes() const {

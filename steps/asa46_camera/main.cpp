@@ -13,6 +13,7 @@
 #include "animation.h"
 #include "ase_data.h"
 #include "binary_format.h"
+#include "dds.h"
 #include "file_camera.h"
 #include "instance.h"
 #include "common/app.h"
@@ -66,6 +67,7 @@ public:
 
     // --- Init: the creation function loads the model --------------------------
     void Init(ase::Context& context) override {
+        ase::DdsTexture::forceDecode = context.HasOption("--decode-dds");  // asa45
         // asa36 (section 3.6): the original loaded once, shown as a crowd of instances (one by default).
         ase::CrowdOptions crowd;
         if (context.HasOption("--instances")) {
@@ -138,7 +140,7 @@ private:
 
 int main(int argc, char** argv) {
     ModelViewer lesson;
-    ase::StepInfo step{ASE_STEP_NAME, "asa00_robot_arm.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_dds.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
                                                               {"--print-scene", "", "print the scene's timing and exit"},
                                                               {"--print-tracks", "", "summarise each node's tracks and exit"},
                                                               {"--check", "", "prove the pose at the first frame against the file; exit 0 or 1"},
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
                                                               {"--flat", "", "flat shading, as before asa33 (section 3.3) (key N in the window)"},
                                                               {"--compare-normals", "", "compare the file's normals with the smoothing groups'; exit 0 or 1"},
                                                               {"--print-lights", "", "print the file's lights and exit"},
+                                                              {"--decode-dds", "", "decode DDS textures to RGBA even where the GPU reads DXT"},
                                                               {"--camera", "NAME", "look through the file's camera NAME (key C)"},
                                                               {"--print-cameras", "", "print the file's cameras (at --frame) and exit"}}};
     step.keys = {{'N', "lit or flat shading (asa33, section 3.3)"}, {'C', "the file's cameras, then the orbit camera"}};

@@ -4,14 +4,17 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "ase_data.h"
+#include "draw_order.h"
 #include "renderer.h"
 #include "common/texture.h"
+#include "dds.h"
 
 namespace ase {
 
@@ -36,12 +39,16 @@ public:
     void GroupFaces(const AseFile& file, const AseMesh& mesh, std::vector<std::uint32_t>& indices, const glm::vec3& color);
     // The ranges of geometry `index` (GroupFaces was called for the geometries in order).
     const std::vector<Surface>& Ranges(std::size_t index) const { return ranges_[index]; }
-    // Draws them lit (DrawLit: flat while the viewer's flatShading is set).
-    void Draw(Renderer& renderer, std::size_t index, const GpuMesh& mesh, const glm::mat4& world) const;
+    // Draws them lit (DrawLit: flat while the viewer's flatShading is set); asa44: through `order`,
+    // faded by the node's `visibility`.
+    void Draw(DrawOrder& order, std::size_t index, const GpuMesh& mesh, const glm::mat4& world, float visibility) const;
     void Clear();
 
 private:
-    std::vector<std::vector<Texture>> textures_;  // [material][sub-material], one for a Standard material
+    // [material][3 * sub-material + map] (one sub-material for a Standard material); asa44: map 0
+    // is the diffuse one, 1 the self-illumination's, 2 the opacity's.
+    std::vector<std::vector<Texture>> textures_;
+    std::vector<std::vector<std::unique_ptr<DdsTexture>>> dds_;  // asa45: the same, for a DDS file
     std::vector<std::vector<Surface>> ranges_;    // [geometry][range]
 };
 

@@ -109,6 +109,7 @@ void AseModel::CreateFrom(AseFile file, const std::string& path) {
     }
     GrowBoxOverPoses(file_, *animator_, boxMin, boxMax);
     animator_->Evaluate(file_, file_.scene.TickAt(0));
+    NodeVisibilities(file_, file_.scene.TickAt(0), visibility_);  // asa44
     if (boxMin.x <= boxMax.x) {
         boundsMin_ = boxMin;
         boundsMax_ = boxMax;
@@ -126,18 +127,21 @@ void AseModel::Destroy() {
 void AseModel::FrameMove(double seconds) {
     currentTick_ = file_.scene.TickAt(seconds);
     if (animator_) animator_->Evaluate(file_, currentTick_);
+    NodeVisibilities(file_, currentTick_, visibility_);  // asa44
 }
 
 void AseModel::Render(Renderer& renderer) {
     // asa35 (section 3.5): the lights where the pose puts them (a head light when there are none).
     renderer.SetLights(SceneLights(file_, animator_->Worlds()), glm::vec3(kAmbientLight));
+    DrawOrder order(renderer);  // asa44: the see-through parts last, from back to front
     for (size_t i = 0; i < gpuMeshes_.size(); ++i) {
         // asa22 (section 2.1): the vertices are in local space: draw them with the node's world
         // matrix; asa25 (section 2.4): the animated one. asa31 (section 3.1): a range of faces
         // a sub-material, each with its own colour or map.
-        const glm::mat4& world = animator_->Worlds()[size_t(file_.geometries[i].node)];
-        materials_.Draw(renderer, i, gpuMeshes_[i], world);
+        const size_t node = size_t(file_.geometries[i].node);
+        materials_.Draw(order, i, gpuMeshes_[i], animator_->Worlds()[node], visibility_[node]);
     }
+    order.DrawSeeThrough();
 }
 
 // asa38 (section 3.8): the one place models are made (LcAse_Create's) reads either kind of file.

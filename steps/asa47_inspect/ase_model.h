@@ -37,6 +37,7 @@ public:
     const Animator& Poser() const { return *animator_; }
     const std::vector<GpuMesh>& Meshes() const { return gpuMeshes_; }
     const MaterialDraw& Materials() const { return materials_; }  // each mesh's ranges of faces
+    const std::vector<float>& Visibility() const { return visibility_; }  // asa44: a node's, at currentTick_
 
 private:
     AseFile file_;
@@ -45,6 +46,7 @@ private:
     MaterialDraw materials_;          // asa31 (section 3.1): the textures, and each geometry's ranges of faces
     double currentTick_ = 0;  // asa23 (section 2.2): where FrameMove put the model in the scene's time
     std::unique_ptr<Animator> animator_;  // asa25 (section 2.4): every node's world matrix at currentTick_
+    std::vector<float> visibility_;       // asa44: every node's visibility at currentTick_
     glm::vec3 boundsMin_{-1.0f}, boundsMax_{1.0f};
 };
 

@@ -1,5 +1,6 @@
 #include "ase_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -31,29 +32,66 @@ LineReader::LineReader(std::string path) : path_(std::move(path)), file_(path_) 
     std::string first;
     ReadLine(first);
     if (!StartsWithNoCase(first, "*3DSMAX_ASCIIEXPORT")) Fail("not an ASE file: the first line is not *3DSMAX_ASCIIEXPORT");
-    file_.SeekStart();
-    line_ = 0;
-    openBlocks_.clear();
+    Rewind();
 }
 
 bool LineReader::ReadLine(std::string& line) {
-    std::string_view raw;
-    if (!file_.GetLine(raw)) {
-        if (!openBlocks_.empty())
-            Fail("the file ends inside the block opened at line " + std::to_string(openBlocks_.back()) +
-                 " (truncated?)");
-        return false;
+    if (closing_ > 0) {  // asa41: a "}" the exporter left out
+        --closing_;
+        openBlocks_.pop_back();
+        groupBlocks_.pop_back();
+        line = "}";
+        return true;
     }
-    line.assign(Trim(raw));
-    ++line_;
+    if (holding_) {
+        holding_ = false;
+        line = std::move(held_);
+    } else {
+        std::string_view raw;
+        if (!file_.GetLine(raw)) {
+            if (!openBlocks_.empty())
+                Fail("the file ends inside the block opened at line " + std::to_string(openBlocks_.back()) +
+                     " (truncated?)");
+            return false;
+        }
+        line.assign(Trim(raw));
+        ++line_;
+        CloseLeftOpen(line);
+        if (closing_ > 0) return ReadLine(line);
+    }
 
     if (line == "}") {
         if (openBlocks_.empty()) Fail("'}' closes no open block");
         openBlocks_.pop_back();
+        groupBlocks_.pop_back();
     } else if (!line.empty() && line.back() == '{') {
         openBlocks_.push_back(line_);
+        groupBlocks_.push_back(KeyIs(line, "*GROUP"));
     }
     return true;
+}
+
+// asa41 (section 4.1): Blender 2.5x's script leaves a *MATERIAL open, so its *GEOMOBJECT stands
+// inside the *MATERIAL_LIST. An object opens only at the top or in a *GROUP, a *SCENE or
+// *MATERIAL_LIST only at the top: such a line inside another block closes the blocks left open.
+void LineReader::CloseLeftOpen(const std::string& line) {
+    if (openBlocks_.empty() || line.empty() || line.back() != '{') return;
+    bool object = KeyIs(line, "*GEOMOBJECT") || KeyIs(line, "*HELPEROBJECT") || KeyIs(line, "*CAMERAOBJECT") ||
+                  KeyIs(line, "*LIGHTOBJECT") || KeyIs(line, "*SHAPEOBJECT") || KeyIs(line, "*GROUP");
+    if (!object && !KeyIs(line, "*SCENE") && !KeyIs(line, "*MATERIAL_LIST")) return;
+    size_t keep = openBlocks_.size();
+    while (keep > 0 && !(object && groupBlocks_[keep - 1])) --keep;
+    if (keep == openBlocks_.size()) return;
+    bool several = openBlocks_.size() - keep > 1;
+    std::string lines;
+    for (size_t i = keep; i < openBlocks_.size(); ++i) lines += (i > keep ? ", " : "") + std::to_string(openBlocks_[i]);
+    if (line_ > warnedTo_)  // once: the parser reads the file twice (asa11)
+        Warn(path_, line_, std::string(KeyOf(line)) + " stands inside the block" + (several ? "s opened at lines " : " opened at line ") +
+                               lines + "; closing " + (several ? "them" : "it") + " here (left open by the exporter?)");
+    warnedTo_ = std::max(warnedTo_, line_);
+    closing_ = int(openBlocks_.size() - keep);
+    holding_ = true;
+    held_ = line;
 }
 
 // asa11: back to the first line, for the second pass over the file.
@@ -61,6 +99,9 @@ void LineReader::Rewind() {
     file_.SeekStart();
     line_ = 0;
     openBlocks_.clear();
+    groupBlocks_.clear();
+    closing_ = 0;
+    holding_ = false;
 }
 
 void LineReader::Fail(const std::string& what) const { throw InputError(path_, line_, what); }

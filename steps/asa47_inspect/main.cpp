@@ -1,8 +1,9 @@
-// asa38_binary_read - section 3.8: the binary file read. A file that starts "ASEB" is opened by
-// the binary reader (binary_reader.cpp, binary_decode.cpp), every count, offset and index
-// checked before it is used; the text and its binary form give the same commands and pictures.
+// asa47_inspect - a look inside the render arrays: --print-surfaces prints each surface's vertex
+// and triangle counts, --print-vertices SURFACE its vertices in the file's axes (inspect_arrays.cpp),
+// exactly what the step uploads.
 //
-//   asa38_binary_read MODEL.asb [--instances N] [--flat] [--print-...] [--write FILE.asb] [--headless] ...
+//   asa47_inspect MODEL.ASE [--print-surfaces] [--print-vertices SURFACE] [--camera NAME] [--print-...] [--headless] ...
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -12,8 +13,11 @@
 #include "animation.h"
 #include "ase_data.h"
 #include "binary_format.h"
+#include "dds.h"
+#include "file_camera.h"
 #include "instance.h"
 #include "common/app.h"
+#include "common/gl.h"
 #include "common/options.h"
 #include "inspect.h"
 #include "model.h"
@@ -42,6 +46,8 @@ public:
         } else if (context.HasOption("--compare-normals")) {
             exitCode = ase::CompareNormals(ase::LoadModelFile(context.ModelPath()));
             return true;
+        } else if (context.HasOption("--print-cameras")) {
+            ase::PrintCameras(ase::LoadModelFile(context.ModelPath()), context.Options().frame.value_or(0));
         } else if (context.HasOption("--print-lights")) {
             ase::PrintLights(ase::LoadModelFile(context.ModelPath()));
         } else if (context.HasOption("--check")) {
@@ -65,6 +71,7 @@ public:
 
     // --- Init: the creation function loads the model --------------------------
     void Init(ase::Context& context) override {
+        ase::DdsTexture::forceDecode = context.HasOption("--decode-dds");  // asa45
         // asa36 (section 3.6): the original loaded once, shown as a crowd of instances (one by default).
         ase::CrowdOptions crowd;
         if (context.HasOption("--instances")) {
@@ -81,6 +88,7 @@ public:
         vertexColors_ = context.HasOption("--vertex-colors");  // asa32
         flat_ = context.HasOption("--flat");                    // asa33
         model_ = std::move(model);
+        if (context.HasOption("--camera")) camera_ = ase::FindCamera(crowd_->Original().File(), context.Option("--camera"));
         context.SetSceneBounds(model_->BoundsMin(), model_->BoundsMax());
         // asa23 (section 2.2): the driver's clock runs over the scene's frames.
         context.SetTimeline(model_->SceneTimeline());
@@ -88,7 +96,20 @@ public:
 
     // --- FrameMove and Render: passed on to the model --------------------------
     void FrameMove(double seconds) override { model_->FrameMove(seconds); }
-    void Render(const ase::Frame& frame) override {
+    void Render(const ase::Frame& orbit) override {
+        ase::Frame frame = orbit;
+        if (camera_ >= 0) {
+            // asa46: the view from the file's camera, its node posed like the first instance's.
+            const ase::AseCamera& camera = crowd_->Original().File().cameras[size_t(camera_)];
+            const ase::AseInstance& first = crowd_->Instances().front();
+            GLint viewport[4];
+            glGetIntegerv(GL_VIEWPORT, viewport);  // the window's size: its aspect gives the vertical fov
+            float aspect = float(viewport[2]) / float(std::max(viewport[3], 1));
+            ase::CameraView view = ase::ViewFromCamera(camera, first.Placement() * first.Pose()[size_t(camera.node)], aspect,
+                                                       model_->BoundsMin(), model_->BoundsMax());
+            frame.view = view.view, frame.projection = view.projection, frame.eye = view.eye;
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the framework's grid is the orbit camera's
+        }
         renderer_.showVertexColors = vertexColors_;
         renderer_.flatShading = flat_;
         renderer_.BeginScene(frame);
@@ -98,6 +119,8 @@ public:
     // asa33: key N switches between the lit shading and the flat one of the earlier steps.
     void OnKey(char key) override {
         if (key == 'N') flat_ = !flat_;
+        // asa46: key C, the file's cameras one after the other, then the orbit camera again.
+        if (key == 'C') camera_ = camera_ + 1 < int(crowd_->Original().File().cameras.size()) ? camera_ + 1 : -1;
     }
 
     // --- Destroy ---------------------------------------------------------------
@@ -114,13 +137,14 @@ private:
     ase::Crowd* crowd_ = nullptr;  // model_, as the crowd it is
     bool vertexColors_ = false;
     bool flat_ = false;
+    int camera_ = -1;  // asa46: the file's camera looked through (-1: the orbit camera)
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
     ModelViewer lesson;
-    ase::StepInfo step{ASE_STEP_NAME, "asa00_robot_arm.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_dds.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
                                                               {"--print-scene", "", "print the scene's timing and exit"},
                                                               {"--print-tracks", "", "summarise each node's tracks and exit"},
                                                               {"--check", "", "prove the pose at the first frame against the file; exit 0 or 1"},
@@ -134,9 +158,12 @@ int main(int argc, char** argv) {
                                                               {"--flat", "", "flat shading, as before asa33 (section 3.3) (key N in the window)"},
                                                               {"--compare-normals", "", "compare the file's normals with the smoothing groups'; exit 0 or 1"},
                                                               {"--print-lights", "", "print the file's lights and exit"},
+                                                              {"--decode-dds", "", "decode DDS textures to RGBA even where the GPU reads DXT"},
+                                                              {"--camera", "NAME", "look through the file's camera NAME (key C)"},
+                                                              {"--print-cameras", "", "print the file's cameras (at --frame) and exit"},
                                                               {"--print-surfaces", "", "print each surface's vertex and triangle counts and exit"},
                                                               {"--print-vertices", "SURFACE", "print a surface's vertices in the file's axes and exit"}}};
-    step.keys = {{'N', "lit or flat shading (asa33, section 3.3)"}};
+    step.keys = {{'N', "lit or flat shading (asa33, section 3.3)"}, {'C', "the file's cameras, then the orbit camera"}};
     step.timeline = true;  // asa23 (section 2.2): the scene has frames
     return ase::RunViewer(argc, argv, step, lesson);
 }

@@ -15,6 +15,7 @@
 #include "common/gl.h"
 #include "gpu_mesh.h"
 #include "common/texture.h"
+#include "dds.h"
 
 namespace ase {
 
@@ -30,6 +31,18 @@ struct Surface {
     glm::vec3 ambient{0.0f};          // the colour in ambient light
     glm::vec3 specular{0.0f};         // the highlight's colour (already times its strength)
     float shininess = 1.0f;           // the highlight's exponent
+    // asa44: both sides drawn; lit by itself (0 to 1, or per pixel by a map's brightness); the
+    // opacity map's brightness times `opacity`; how it is blended; where it is, for the draw order.
+    bool twoSided = false;
+    float selfIllum = 0.0f;
+    const Texture* selfIllumMap = nullptr;
+    const Texture* opacityMap = nullptr;
+    enum Blend { kFilter, kSubtractive, kAdditive } blend = kFilter;  // as AseMaterial::Blend
+    glm::vec3 center{0.0f};           // the centre of the range's box, in the mesh's space
+    // asa45: a DDS file's texture for the diffuse, self-illumination and opacity map, instead of the Texture.
+    const DdsTexture* dds[3] = {};
+    bool SeeThroughMap() const { return opacityMap != nullptr || dds[2] != nullptr; }
+    bool SeeThrough() const { return opacity < 1.0f || SeeThroughMap(); }
 };
 
 // asa35: a light, in world space.
@@ -69,6 +82,7 @@ public:
                           const Surface& surface);
     void EndScene();
     void Release();  // the GL objects, while the context still exists
+    glm::vec3 Eye() const { return eye_; }  // asa44: the camera's place, for the draw order
 
     bool showVertexColors = false;  // asa32: vertex colours instead of the material's (a step option)
     bool flatShading = false;       // asa33: the viewer's toggle (key N, or --flat)
@@ -81,6 +95,7 @@ private:
         // asa33: the normal matrix; asa35: the material and the lights.
         GLint normalMatrix = -1, ambient = -1, specular = -1, shininess = -1, ambientLight = -1, lightCount = -1,
               lightKind = -1, lightColor = -1, lightPosition = -1, lightDirection = -1, lightCone = -1;
+        GLint selfIllum = -1, selfIllumMapped = -1, opacityMapped = -1;  // asa44
     };
     static Program Build(const char* vertexSource, const char* fragmentSource);
     void Use(const Program& program);

@@ -10,6 +10,10 @@ uniform bool uTextured;      // asa13 (section 1.7): the texture replaces the co
 uniform sampler2D uTexture;  // bound to texture unit 0
 uniform bool uVertexColors;  // asa32 (section 3.2): the vertex colours replace both
 uniform float uOpacity;      // asa32: 1 - the material's transparency
+uniform float uSelfIllum;    // asa44: as in lit.frag
+uniform bool uSelfIllumMapped, uOpacityMapped;
+uniform sampler2D uSelfIllumMap, uOpacityMap;
+float Mono(vec4 c) { return (c.r + c.g + c.b) / 3.0 * c.a; }
 out vec4 fragColor;
 void main() {
     vec3 toEye = normalize(uEye - vWorld);
@@ -19,5 +23,7 @@ void main() {
     const vec3 toLight = normalize(vec3(0.35, 0.8, -0.55));  // from above, front right
     float light = 0.22 + 0.55 * max(dot(n, toLight), 0.0) + 0.23 * max(dot(n, toEye), 0.0);
     vec3 base = uVertexColors ? vColor : uTextured ? texture(uTexture, vUV).rgb : uColor;
-    fragColor = vec4(base * light, uOpacity);
+    float self = uSelfIllumMapped ? Mono(texture(uSelfIllumMap, vUV)) : uSelfIllum;
+    float opacity = uOpacity * (uOpacityMapped ? Mono(texture(uOpacityMap, vUV)) : 1.0);
+    fragColor = vec4(base * mix(light, 1.0, self), opacity);
 }

@@ -21,6 +21,11 @@ uniform vec3 uLightColor[kMaxLights];
 uniform vec3 uLightPosition[kMaxLights];
 uniform vec3 uLightDirection[kMaxLights];
 uniform vec2 uLightCone[kMaxLights];  // cosines of the hotspot and the falloff
+// asa44: self-illumination (a map's brightness where it has one) and the opacity map's brightness.
+uniform float uSelfIllum;
+uniform bool uSelfIllumMapped, uOpacityMapped;
+uniform sampler2D uSelfIllumMap, uOpacityMap;
+float Mono(vec4 c) { return (c.r + c.g + c.b) / 3.0 * c.a; }  // Max's "RGB intensity"
 out vec4 fragColor;
 void main() {
     vec3 toEye = normalize(uEye - vWorld);
@@ -28,7 +33,7 @@ void main() {
     if (!gl_FrontFacing) n = -n;  // a face seen from behind (two-sided parts)
     vec3 base = uVertexColors ? vColor : uTextured ? texture(uTexture, vUV).rgb : uColor;
     vec3 ambient = uTextured || uVertexColors ? base : uAmbient;
-    vec3 color = ambient * uAmbientLight;
+    vec3 color = ambient * uAmbientLight, shine = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
         vec3 toLight;
         float amount = 1.0;
@@ -44,7 +49,11 @@ void main() {
         if (diffuse <= 0.0) continue;
         vec3 h = normalize(toLight + toEye);
         float highlight = pow(max(dot(n, h), 0.0), uShininess);
-        color += amount * uLightColor[i] * (base * diffuse + uSpecular * highlight);
+        color += amount * uLightColor[i] * base * diffuse;
+        shine += amount * uLightColor[i] * uSpecular * highlight;
     }
-    fragColor = vec4(color, uOpacity);
+    // asa44: self-illuminated, the surface shows its own colour where the lights would shade it.
+    float self = uSelfIllumMapped ? Mono(texture(uSelfIllumMap, vUV)) : uSelfIllum;
+    float opacity = uOpacity * (uOpacityMapped ? Mono(texture(uOpacityMap, vUV)) : 1.0);
+    fragColor = vec4(mix(color, base, self) + shine, opacity);
 }
