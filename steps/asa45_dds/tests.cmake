@@ -9,7 +9,7 @@ add_same_picture(${STEP} asa36_instance crowd25_time0.5 ${ASE_MODELS_DIR}/asa00_
 # default golden, uploaded compressed where the context has S3TC; decoded to RGBA by libsquish
 # (--decode-dds) they draw the same picture.
 set(job_change ${CORPUS}/bear1704-KGCA_C-/DX11Project/PDxProjects/PTool/Effect/Effect3d/Job_change.ase)
-add_snapshot(${STEP} job_change ${job_change})
+add_snapshot(${STEP} job_change ${job_change} --frame 10)  # (Cylinder03 shown, by its visibility track)
 function(add_decoded_same_picture golden)
   set(test_name ${STEP}.decoded_same_picture.${golden})
   ase_test(NAME ${test_name}
@@ -19,7 +19,7 @@ function(add_decoded_same_picture golden)
     ENVIRONMENT "IMAGE_COMPARE=$<TARGET_FILE:image_compare>;ASE_UPDATE_GOLDENS=0" LABELS "snapshot")
 endfunction()
 add_decoded_same_picture(default)
-add_decoded_same_picture(job_change ${job_change})
+add_decoded_same_picture(job_change ${job_change} --frame 10)
 
 # What each way gives GL for Job_change's 256x128 DXT3 texture (one level): its 32768 bytes of
 # blocks (16 bytes per 4x4 pixels), or 256 * 128 * 4 = 131072 bytes of RGBA.

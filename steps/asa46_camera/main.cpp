@@ -140,7 +140,7 @@ private:
 
 int main(int argc, char** argv) {
     ModelViewer lesson;
-    ase::StepInfo step{ASE_STEP_NAME, "asa00_dds.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
+    ase::StepInfo step{ASE_STEP_NAME, "asa00_robot_arm.ASE", {{"--print-tm", "", "print each node's matrix and exit"},
                                                               {"--print-scene", "", "print the scene's timing and exit"},
                                                               {"--print-tracks", "", "summarise each node's tracks and exit"},
                                                               {"--check", "", "prove the pose at the first frame against the file; exit 0 or 1"},

@@ -30,6 +30,11 @@ ase_test(NAME ${STEP}.surface_counts_models
 # positions times that matrix, in float, do not give back the file's (the step prints 0 for its -40).
 file(GLOB malformed_models ${TESTS_DIR}/malformed/*.ASE)
 list(REMOVE_ITEM malformed_models ${TESTS_DIR}/malformed/axis_length_beyond_float.ASE)
+# Left out too: the other exporters' habits that asa41 repairs (a block left open, a flat
+# *NODE_TM, face normals alone), which the second reader refuses as the steps before asa41 do.
+foreach(habit material_left_open node_tm_flat_plane node_tm_not_invertible normals_without_vertexnormals)
+  list(REMOVE_ITEM malformed_models ${TESTS_DIR}/malformed/${habit}.ASE)
+endforeach()
 list(SORT malformed_models)
 ase_test(NAME ${STEP}.surface_counts_malformed
          COMMAND python3 ${TESTS_DIR}/surface_counts.py --check $<TARGET_FILE:${STEP}> ${malformed_models})
