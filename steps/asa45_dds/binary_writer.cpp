@@ -3,6 +3,7 @@
 // mesh and node by node, then writes the header, the table and the sections in one go.
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "binary_format.h"
@@ -116,6 +117,15 @@ std::uint64_t WriteBinaryFile(const AseFile& file, const std::string& path) {
         if (node.track.KeyFramed())
             throw InputError(file.textSource, node.line, "\"" + node.name + "\" has key-framed tracks, which the binary file " +
                                                             "cannot hold (only samples); nothing written");
+    // asa44: the layout has no visibility tracks and none of asa44's material fields; said, not lost silently.
+    for (const AseNode& node : file.nodes)
+        if (!node.visibility.keys.empty())
+            Warn(file.textSource, node.line, "the visibility track of \"" + node.name + "\" is not written (the binary file has none)");
+    for (const AseMaterial& material : file.materials)
+        if (material.twoSided || material.selfIllum > 0.0f || material.blend != AseMaterial::kFilter ||
+            !material.selfIllumBitmap.empty() || !material.opacityBitmap.empty())
+            Warn(file.textSource, material.bitmapLine, "material \"" + material.name + "\": two sides, self-illumination, " +
+                                                           "opacity map and blending are not written (asa38's layout)");
     Sections sections;
     sections.path = path;
     const AseScene& s = file.scene;
