@@ -106,6 +106,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         ase::AseFile text = ase::LoadAseFile(path);
         fuzz::CheckFile(text);  // what the text gives must already be sound (finding 10 was not)
+#if ASE_STEP_NUMBER >= 42
+        // asa42 on: the writer refuses key-framed tracks, naming the text file and the node's
+        // line, as --write does (main.cpp gives it the model's path the same way).
+        if (text.textSource.empty()) text.textSource = path;
+#endif
         static const std::string written = fuzz::MemoryFile("ase-fuzz-binary");
         ase::binary::WriteBinaryFile(text, written);
         ase::AseFile back = ase::binary::LoadBinaryFile(written);  // a file we wrote: it must load
