@@ -197,6 +197,35 @@ foreach(step IN LISTS ASE_STEPS)
   set(previous ${step})
 endforeach()
 
+# Label sanitizer_repeat: tests that run, many times over, code that other tests of the
+# same step already run under the sanitizers. The asan preset leaves them out (its run
+# would take ten minutes longer); the default run keeps them. They are the continuity
+# samplers (one --print-world per tick, hundreds of runs of one file: the print and key
+# code runs under ASan in the step's print, oracle and golden tests) and the binary round
+# trips of the steps after asa38 whose binary reader is asa38's, byte for byte (asa38's
+# round trips, and every step's fuzz_binary target, run that reader under ASan).
+get_property(ase_all_tests DIRECTORY PROPERTY TESTS)
+file(READ ${CMAKE_SOURCE_DIR}/steps/asa38_binary_read/binary_reader.cpp asa38_binary_reader)
+foreach(test IN LISTS ase_all_tests)
+  set(round_trip_step "")
+  if(test MATCHES "^(asa[0-9][0-9]_[a-z_]+)\\.(round_trip_|print_world_text_equals_binary)")
+    set(round_trip_step ${CMAKE_MATCH_1})
+  endif()
+  set(repeat FALSE)
+  if(test MATCHES "_continuity$")
+    set(repeat TRUE)
+  elseif(round_trip_step AND NOT round_trip_step STREQUAL "asa38_binary_read"
+         AND EXISTS ${CMAKE_SOURCE_DIR}/steps/${round_trip_step}/binary_reader.cpp)
+    file(READ ${CMAKE_SOURCE_DIR}/steps/${round_trip_step}/binary_reader.cpp reader)
+    if(reader STREQUAL asa38_binary_reader)
+      set(repeat TRUE)
+    endif()
+  endif()
+  if(repeat)
+    set_property(TEST ${test} APPEND PROPERTY LABELS sanitizer_repeat)
+  endif()
+endforeach()
+
 # The benchmark of the animation update, on the newest step's lesson code
 # (tests/benchmark.sh runs it; not a test).
 add_executable(bench_animation bench_animation.cpp)
