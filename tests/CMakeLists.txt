@@ -331,9 +331,7 @@ endforeach()
 # and fails when a listed page is already translated, so the list cannot go stale.
 set(pages_ko_pending
     docs/conventions.md docs/corpus.md docs/fuzzing.md docs/performance.md
-    docs/testing.md docs/web.md
-    asa35 asa36 asa37 asa38
-    asa41 asa42 asa43 asa44 asa45 asa46 asa47)
+    asa41 asa42 asa43 asa46 asa47)
 ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
 ase_test(NAME harness.pages_ko_self_test
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR} --self-test)
