@@ -330,7 +330,7 @@ endforeach()
 # the start of its name) for both its pages. pages_ko.py reads this list from this file,
 # and fails when a listed page is already translated, so the list cannot go stale.
 set(pages_ko_pending
-    docs/conventions.md docs/corpus.md docs/fuzzing.md docs/performance.md
+
     asa41 asa42 asa43 asa46 asa47)
 ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
 ase_test(NAME harness.pages_ko_self_test
