@@ -331,7 +331,7 @@ endforeach()
 # and fails when a listed page is already translated, so the list cannot go stale.
 set(pages_ko_pending
 
-    asa41 asa42 asa43 asa46 asa47)
+    asa41 asa42 asa43)
 ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
 ase_test(NAME harness.pages_ko_self_test
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR} --self-test)
