@@ -329,9 +329,7 @@ endforeach()
 # (harness.pages_names_ko). The pages not translated yet: a page's path, or a step (or
 # the start of its name) for both its pages. pages_ko.py reads this list from this file,
 # and fails when a listed page is already translated, so the list cannot go stale.
-set(pages_ko_pending
-
-    asa41 asa42 asa43)
+set(pages_ko_pending)
 ase_test(NAME harness.pages_ko COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR})
 ase_test(NAME harness.pages_ko_self_test
          COMMAND ${Python3_EXECUTABLE} ${TESTS_DIR}/pages_ko.py ${CMAKE_SOURCE_DIR} --self-test)
