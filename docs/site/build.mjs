@@ -97,6 +97,13 @@ function siteFileFor(repoPath) {
   return target;
 }
 
+// A heading's anchor as GitHub makes it: the text without its Markdown, lower case,
+// without punctuation (letters of every script kept), spaces as hyphens.
+function headingSlug(text) {
+  return text.replace(/`([^`]*)`/g, "$1").replace(/\[([^\]]*)\]\([^)]*\)/g, "$1").replace(/\*{1,2}([^*]+)\*{1,2}/g, "$1")
+    .toLowerCase().replace(/[^\p{L}\p{M}\p{N}_\- ]/gu, "").replace(/ /g, "-");
+}
+
 // Markdown with its links rewritten to the site.
 const broken = [];
 function renderMarkdown(text, sourceRepoPath, pageFile) {
@@ -114,6 +121,13 @@ function renderMarkdown(text, sourceRepoPath, pageFile) {
       token.href = rel(pageFile, target) + (anchor ? "#" + anchor : "");
     },
   });
+  // Headings get the ids GitHub gives them, so a link to PAGE.md#heading lands on the site too.
+  const ids = new Map();
+  marked.use({ renderer: { heading({ tokens, depth, text }) {
+    const slug = headingSlug(text), n = ids.get(slug) || 0;
+    ids.set(slug, n + 1);
+    return `<h${depth} id="${escapeHtml(n ? `${slug}-${n}` : slug)}">${this.parser.parseInline(tokens)}</h${depth}>\n`;
+  } } });
   marked.use({ renderer: { code({ text: code, lang }) {
     const language = lang && hljs.getLanguage(lang) ? lang : null;
     const html = language ? hljs.highlight(code, { language }).value : escapeHtml(code);

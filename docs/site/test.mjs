@@ -36,6 +36,8 @@ const browser = await chromium.launch({
 });
 let failures = 0;
 const links = new Map();  // URL -> a page that links to it
+const anchors = [];  // [URL, anchor, the page that links to it]
+const idsOf = new Map();  // URL of a page -> the ids of its elements
 try {
   // One tab for every page (a new tab each time costs more than the page itself).
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
@@ -62,6 +64,7 @@ try {
       diff: document.getElementById("diff-data") ? document.querySelectorAll(".d2h-file-wrapper").length : -1,
       highlighted: document.querySelectorAll(".d2h-code-line-ctn .hljs-keyword, .d2h-code-line-ctn .hljs-comment").length,
       lang: document.documentElement.lang,
+      ids: [...document.querySelectorAll("[id]")].map((e) => e.id),
       switchTo: [...document.querySelectorAll("header.site a.lang")].map((a) => a.href),
     }));
     // Korean: the pages under ko/ and the Korean READMEs (repo/.../README.ko.md.html).
@@ -74,7 +77,13 @@ try {
     for (const img of found.images) if (!img.ok) problems.push("image does not load: " + img.src);
     if (found.diff === 0) problems.push("the code diff shows no file");
     if (found.diff > 0 && found.highlighted === 0) problems.push("the code diff has no syntax colour");
-    for (const l of found.links) if (l.startsWith(base)) { const u = l.split("#")[0]; if (!links.has(u)) links.set(u, name); }
+    idsOf.set(base + name, new Set(found.ids));
+    for (const l of found.links) {
+      if (!l.startsWith(base)) continue;
+      const [u, anchor] = l.split("#");
+      if (!links.has(u)) links.set(u, name);
+      if (anchor) anchors.push([u, decodeURIComponent(anchor), name]);
+    }
     // The site's own pages down to 2400 pixels; the repository's files (code listings) one screen.
     const height = name.startsWith("repo/") ? 900 : Math.min(2400, await page.evaluate(() => document.body.scrollHeight));
     await page.screenshot({ path: path.join(shots, name.replace(/\//g, "__").replace(/\.html$/, ".png")),
@@ -86,7 +95,12 @@ try {
     const r = await fetch(url);
     if (r.status !== 200) { failures++; console.log(`FAIL: ${from} links to ${url}: HTTP ${r.status}`); }
   }
-  console.log(`${links.size} links checked`);
+  // A link to a heading lands on one (the pages' ids are the headings GitHub would make).
+  for (const [url, anchor, from] of anchors) {
+    const ids = idsOf.get(url);
+    if (ids && !ids.has(anchor)) { failures++; console.log(`FAIL: ${from} links to ${url}#${anchor}: no such heading`); }
+  }
+  console.log(`${links.size} links checked, ${anchors.length} of them to a heading`);
 } finally {
   await browser.close();
   server.close();
