@@ -4,6 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "common/error.h"
 #include "common/gl.h"
 #include "common/model_path.h"
@@ -162,9 +166,21 @@ void PrintViewerHelp(const StepInfo& step) {
     }
 }
 
+// Mesa's software renderer (llvmpipe) takes fresh memory for its vertex buffers on every
+// draw. With glibc's defaults a block over 128 KB is mapped anew and unmapped when freed,
+// and a freed top of the heap goes back to the system, so each frame page-faults the same
+// memory in again: a third of the lit crowd's time in asa36 (docs/performance.md). Keep it.
+void KeepFreedMemory() {
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // glibc's largest: blocks up to 32 MB come from the heap
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);  // and the heap keeps up to 128 MB it no longer uses
+#endif
+}
+
 }  // namespace
 
 int RunViewer(int argc, char** argv, const StepInfo& step, Lesson& lesson) {
+    KeepFreedMemory();
     ViewerOptions options;
     try {
         options = ParseViewerOptions(argc, argv, step.options);
