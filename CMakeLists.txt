@@ -10,23 +10,29 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# ccache (Debian's package, installed by .ci/install-deps) as the compiler launcher when
+# it is there: a rebuild of unchanged files (every step copies most of the one before)
+# is a cache hit.
+# Paths are taken relative to this folder and the working folder is not hashed, so a
+# clone in another folder (CI's) finds what this one compiled. em++ (the web build) is a
+# script around clang: there ccache wraps that clang, through EM_COMPILER_WRAPPER.
+find_program(ASE_CCACHE ccache)
+if(ASE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true)
+  if(EMSCRIPTEN)
+    list(APPEND launcher EM_COMPILER_WRAPPER=${ASE_CCACHE})
+  else()
+    list(APPEND launcher ${ASE_CCACHE})
+  endif()
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+endif()
+
 # The web build (the `web` preset, emscripten's toolchain) is web/web.cmake: every
 # viewer step as a WebAssembly page. None of the desktop build below applies to it.
 if(EMSCRIPTEN)
   include(${CMAKE_SOURCE_DIR}/web/web.cmake)
   return()
-endif()
-
-# ccache (Debian's package, installed by .ci/install-deps) as the compiler launcher when
-# it is there: a rebuild of unchanged files (every step copies most of the one before)
-# is a cache hit.
-# Paths are taken relative to this folder and the working folder is not hashed, so a
-# clone in another folder (CI's) finds what this one compiled.
-find_program(ASE_CCACHE ccache)
-if(ASE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true ${ASE_CCACHE})
-  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
 endif()
 
 # Every executable lands in build/bin, so `build/bin/asa05_viewer_pyramid` runs any step.

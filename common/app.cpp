@@ -169,7 +169,7 @@ void PrintViewerHelp(const StepInfo& step) {
 // Mesa's software renderer (llvmpipe) takes fresh memory for its vertex buffers on every
 // draw. With glibc's defaults a block over 128 KB is mapped anew and unmapped when freed,
 // and a freed top of the heap goes back to the system, so each frame page-faults the same
-// memory in again: a third of the lit crowd's time in asa36 (docs/performance.md). Keep it.
+// memory in again: a quarter of the lit crowd's frame time in asa36 (docs/performance.md).
 void KeepFreedMemory() {
 #if defined(__GLIBC__)
     mallopt(M_MMAP_THRESHOLD, 32 << 20);   // glibc's largest: blocks up to 32 MB come from the heap

@@ -11,16 +11,6 @@
 # Output: build-web/web/STEP/index.html (+ STEP.js, STEP.wasm, STEP.data), one folder
 # per viewer step, build-web/web/step.js (the pages' script) and build-web/web/index.html.
 
-# ccache, when it is there, under em++: emscripten runs its clang through
-# EM_COMPILER_WRAPPER, and ccache caches those runs (paths relative to this folder, so
-# another clone finds them), as the desktop builds do.
-find_program(ASE_CCACHE ccache)
-if(ASE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(launcher ${CMAKE_COMMAND} -E env EM_COMPILER_WRAPPER=${ASE_CCACHE} CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true)
-  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
-endif()
-
 if(EMSCRIPTEN_VERSION VERSION_LESS 3.1)
   message(WARNING "emscripten ${EMSCRIPTEN_VERSION}: the web build is tried with 3.1.6")
 endif()
